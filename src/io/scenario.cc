@@ -245,6 +245,10 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   s.seed = static_cast<uint64_t>(root.Number("seed", 1.0, Range::Closed(0, 9.0e15)));
 
   s.threads = root.Integer("threads", s.threads, Range::Closed(0, Scenario::kMaxThreads));
+  s.physics_worlds_where = root.Where("physics_worlds");
+  s.physics_worlds = root.String("physics_worlds", std::string("per_vehicle"), {"per_vehicle", "shared"}) == "shared"
+                         ? Scenario::PhysicsWorlds::kShared
+                         : Scenario::PhysicsWorlds::kPerVehicle;
   YamlMap rates = root.OptionalMap("rates");
   s.rates.physics_hz = rates.Integer("physics_hz", s.rates.physics_hz, Range::Closed(100, 20000));
   s.rates.low_level_hz = rates.Integer("low_level_hz", s.rates.low_level_hz, Range::Closed(1, 20000));

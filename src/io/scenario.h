@@ -96,6 +96,14 @@ struct Scenario {
   // same logs bit for bit. `tacsim run --threads` overrides it.
   int threads = 0;
   static constexpr int kMaxThreads = 256;
+  // physics_worlds: "per_vehicle" (default) steps every vehicle in its own MuJoCo world, the
+  // world file and that vehicle, so the cost grows linearly with the team; the runner detects
+  // cage contacts between the worlds. "shared" steps the composed scene, every vehicle in one
+  // world (MuJoCo computes contacts between vehicles, and its cost grows with the square of the
+  // team). ARCHITECTURE.md (Physics worlds) says what differs.
+  enum class PhysicsWorlds { kPerVehicle, kShared };
+  PhysicsWorlds physics_worlds = PhysicsWorlds::kPerVehicle;
+  std::string physics_worlds_where;       // "file:line: key 'physics_worlds'" for messages
   double cruise_altitude_m = 0.6;         // flight altitude for take-off and tactics [m]
   double takeoff_s = 5.0;                 // take-off and hover phase before tactics start [s]
   double climb_rate_mps = 0.5;            // take-off setpoint ramp [m/s]

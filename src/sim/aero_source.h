@@ -1,4 +1,4 @@
-// Connects src/aero (pure physics) to the runner: converts mjData into aero::VehicleAeroState
+// Connects src/aero (pure physics) to the runner: converts each vehicle's mjData into aero::VehicleAeroState
 // each physics step and returns aero::AeroModel's wrenches through the WrenchSource hook.
 #ifndef TACSIM_SRC_SIM_AERO_SOURCE_H_
 #define TACSIM_SRC_SIM_AERO_SOURCE_H_
@@ -15,8 +15,7 @@ namespace tacsim {
 class AeroWrenchSource : public WrenchSource {
  public:
   AeroWrenchSource(const aero::AeroConfig& config, uint64_t seed);
-  void Apply(double t_s, double dt_s, const mjModel* m, const mjData* d,
-             const std::vector<VehicleRuntime>& vehicles, std::vector<Eigen::Vector3d>* force_n,
+  void Apply(double t_s, double dt_s, const std::vector<VehicleRuntime>& vehicles, std::vector<Eigen::Vector3d>* force_n,
              std::vector<Eigen::Vector3d>* torque_nm) override;
   const aero::AeroModel& model() const { return model_; }
 

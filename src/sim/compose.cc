@@ -86,7 +86,7 @@ std::string OneLine(const char* error) {
 
 }  // namespace
 
-std::string ComposeScene(const Scenario& sc) {
+std::string ComposeScene(const Scenario& sc, SceneUse use) {
   XMLDocument world;
   LoadXmlFile(sc.world_path, &world);
   XMLElement* root = world.RootElement();
@@ -98,14 +98,24 @@ std::string ComposeScene(const Scenario& sc) {
   XMLElement* option = ChildOrCreate(&world, root, "option");
   option->SetAttribute("timestep", VecText(std::vector<double>{1.0 / sc.rates.physics_hz}.data(), 1).c_str());
   option->SetAttribute("integrator", sc.rates.integrator.c_str());
+  if (use == SceneUse::kView) ChildOrCreate(&world, option, "flag")->SetAttribute("contact", "disable");
   // MuJoCo 2.2.2 preallocates contacts and constraint rows (defaults fit ~25 vehicles resting on
   // their 4 feet: beyond that "Pre-allocated contact buffer is full" and contacts are dropped).
   // Room for 8 contacts per vehicle (feet + cage) and 6 rows per contact (pyramidal, condim 3)
-  // plus the world's own, unless the world file sets them.
+  // plus the world's own (100 contacts in a team's scene, 16 in one vehicle's world), unless the
+  // world file sets them. The room costs memory, cleared at start-up: its njmax^2 block alone is
+  // 225 MB for 100 vehicles. A drawn-only scene computes no contacts and needs none.
   XMLElement* size = ChildOrCreate(&world, root, "size");
   const int n = static_cast<int>(sc.vehicles.size());
-  if (!size->Attribute("nconmax")) size->SetAttribute("nconmax", 100 + 8 * n);
-  if (!size->Attribute("njmax")) size->SetAttribute("njmax", 500 + 48 * n);
+  const bool team = use == SceneUse::kPhysics;
+  const int world_contacts = team ? 100 : 16, world_rows = team ? 500 : 96;
+  if (use == SceneUse::kView) {
+    size->SetAttribute("nconmax", 1);
+    size->SetAttribute("njmax", 1);
+  } else {
+    if (!size->Attribute("nconmax")) size->SetAttribute("nconmax", world_contacts + 8 * n);
+    if (!size->Attribute("njmax")) size->SetAttribute("njmax", world_rows + 48 * n);
+  }
   XMLElement* visual = ChildOrCreate(&world, root, "visual");
   XMLElement* global = ChildOrCreate(&world, visual, "global");
   if (!global->Attribute("offwidth")) global->SetAttribute("offwidth", 1920);

@@ -14,8 +14,15 @@
 
 namespace tacsim {
 
+// What a composed scene is for; it decides MuJoCo's preallocated contact and constraint room.
+enum class SceneUse {
+  kPhysics,       // the whole team steps in it (and MuJoCo's tools load it): room for every contact
+  kVehicleWorld,  // one vehicle's own world (physics_worlds: per_vehicle): room for its contacts
+  kView,          // drawn only (per-vehicle worlds): contacts off, no room preallocated for them
+};
+
 // The composed MJCF text. Throws InputError for unreadable or malformed model/world files.
-std::string ComposeScene(const Scenario& scenario);
+std::string ComposeScene(const Scenario& scenario, SceneUse use = SceneUse::kPhysics);
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }

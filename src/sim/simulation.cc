@@ -77,8 +77,14 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     ValidateWorldModel(scenario_.world_path);
     scene_xml_ = ComposeScene(scenario_);
   });
-  model_ = LoadModelFromString(scene_xml_, scenario_.path + " (composed scene)");
-  data_.reset(mj_makeData(model_.get()));
+  // Per-vehicle worlds step elsewhere: their composed scene is only drawn (no contacts, no room
+  // for them), and its data is made on first use (SyncView). scene_xml_ stays the full scene.
+  if (shared_world()) {
+    model_ = LoadModelFromString(scene_xml_, scenario_.path + " (composed scene)");
+    data_.reset(mj_makeData(model_.get()));
+  } else {
+    model_ = LoadModelFromString(ComposeScene(scenario_, SceneUse::kView), scenario_.path + " (composed scene)");
+  }
   dt_ = model_->opt.timestep;
   steps_per_low_level_ = scenario_.rates.physics_hz / scenario_.rates.low_level_hz;
   steps_per_tactic_ = std::lround(scenario_.rates.tactic_period_s * scenario_.rates.physics_hz);
@@ -156,8 +162,9 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   // acos is decreasing: up.z above cos(crash tilt) by a margin means a tilt below it.
   cos_crash_tilt_ = std::cos(scenario_.crash_tilt_rad) + 1e-6;
   parallel_team_ = n >= kParallelTeamMin;
+  BuildWorlds();
 
-  mj_forward(model_.get(), data_.get());
+  for (World& w : worlds_) mj_forward(w.m, w.d);
   for (auto& v : vehicles_) {
     ReadTruth(v);
     v.start_z_m = v.truth.position_m.z();
@@ -165,6 +172,144 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     v.setpoint.position_m = v.truth.position_m;
     v.setpoint.yaw_rad = RollPitchYaw(v.truth.attitude)[2];
   }
+}
+
+void Simulation::BuildWorlds() {
+  const int n = static_cast<int>(vehicles_.size());
+  if (shared_world()) {
+    World& w = worlds_.emplace_back();
+    w.m = model_.get();
+    w.d = data_.get();
+    for (int i = 0; i < n; ++i) {
+      w.members.push_back(i);
+      VehicleRuntime& v = vehicles_[i];
+      v.world_model = w.m;
+      v.world_data = w.d;
+      v.world_ids.body_id = v.body_id;
+      v.world_ids.qpos_adr = v.qpos_adr;
+      v.world_ids.qvel_adr = v.qvel_adr;
+      std::copy(std::begin(v.actuator_ids), std::end(v.actuator_ids), v.world_ids.actuator_ids);
+      std::copy(std::begin(v.site_ids), std::end(v.site_ids), v.world_ids.site_ids);
+      v.world_ids.cage_geom = v.cage_geom;
+      v.world_ids.params = v.params;
+    }
+    return;
+  }
+  // Each vehicle's world: the world file and that vehicle alone (no target: it is a marker without
+  // contacts). One is compiled per vehicle model file, with the first vehicle flying it, and
+  // copied for the others, each placed where the composed scene places it (its free joint's qpos0
+  // and its root body's pose); their dynamics depend on nothing else.
+  worlds_.resize(n);
+  view_maps_.resize(n);
+  const mjModel* scene = model_.get();
+  struct Template {
+    MjModelPtr model;
+    VehicleBinding ids;
+  };
+  std::map<std::string, Template> templates;  // by model file
+  for (int i = 0; i < n; ++i) {
+    const VehicleConfig& cfg = scenario_.vehicles[i];
+    VehicleRuntime& v = vehicles_[i];
+    auto it = templates.find(cfg.model_path);
+    if (it == templates.end()) {
+      Scenario one = scenario_;
+      one.vehicles = {cfg};
+      one.target.motion = TargetConfig::Motion::kNone;
+      Template t;
+      t.model = LoadModelFromString(ComposeScene(one, SceneUse::kVehicleWorld), scenario_.path + " (" + v.name + "'s world)");
+      t.ids = VehicleBinding::FromModel(t.model.get(), v.name + "/", cfg.model_path);
+      // The world file's own bodies must not move: a movable object would be copied into every
+      // vehicle's world.
+      for (int dof = 0; dof < t.model->nv; ++dof) {
+        if (t.model->body_rootid[t.model->dof_bodyid[dof]] != t.ids.body_id) {
+          throw InputError(scenario_.physics_worlds_where + ": per_vehicle needs a world whose bodies do not move, and " +
+                           scenario_.world_path + " has degrees of freedom of its own; use physics_worlds: shared");
+        }
+      }
+      it = templates.emplace(cfg.model_path, std::move(t)).first;
+    }
+    const Template& t = it->second;
+    World& w = worlds_[i];
+    w.own_model.reset(mj_copyModel(nullptr, t.model.get()));
+    w.m = w.own_model.get();
+    v.world_ids = t.ids;
+    const int root_joint = scene->body_jntadr[v.body_id];
+    mju_copy(w.m->qpos0 + v.world_ids.qpos_adr, scene->qpos0 + scene->jnt_qposadr[root_joint], 7);
+    mju_copy(w.m->body_pos + 3 * v.world_ids.body_id, scene->body_pos + 3 * v.body_id, 3);
+    mju_copy(w.m->body_quat + 4 * v.world_ids.body_id, scene->body_quat + 4 * v.body_id, 4);
+    w.own_data.reset(mj_makeData(w.m));
+    w.d = w.own_data.get();
+    w.members = {i};
+    v.world_model = w.m;
+    v.world_data = w.d;
+    // A vehicle's bodies, joints and actuators are contiguous, in its model file's order, in both
+    // its world and the composed scene: an element's id there is its id here plus an offset.
+    const int body_offset = v.body_id - t.ids.body_id;
+    const int joint_offset = scene->body_jntadr[v.body_id] - w.m->body_jntadr[t.ids.body_id];
+    const int actuator_offset = *std::min_element(std::begin(v.actuator_ids), std::end(v.actuator_ids)) -
+                                *std::min_element(std::begin(t.ids.actuator_ids), std::end(t.ids.actuator_ids));
+    // Index maps into the composed scene (every joint and actuator of the world is the vehicle's).
+    ViewMap& map = view_maps_[i];
+    for (int j = 0; j < w.m->njnt; ++j) {
+      const int sj = j + joint_offset;
+      const int nq = (j + 1 < w.m->njnt ? w.m->jnt_qposadr[j + 1] : w.m->nq) - w.m->jnt_qposadr[j];
+      const int nv = (j + 1 < w.m->njnt ? w.m->jnt_dofadr[j + 1] : w.m->nv) - w.m->jnt_dofadr[j];
+      for (int k = 0; k < nq; ++k) map.qpos.emplace_back(w.m->jnt_qposadr[j] + k, scene->jnt_qposadr[sj] + k);
+      for (int k = 0; k < nv; ++k) map.qvel.emplace_back(w.m->jnt_dofadr[j] + k, scene->jnt_dofadr[sj] + k);
+    }
+    for (int a = 0; a < w.m->nu; ++a) {
+      const int sa = a + actuator_offset;
+      map.ctrl.emplace_back(a, sa);
+      // MuJoCo 2.2.2: actuators with activation come last, actuator a's is act[a - (nu - na)].
+      const int wa = a - (w.m->nu - w.m->na), scene_act = sa - (scene->nu - scene->na);
+      if (wa >= 0 && scene_act >= 0) map.act.emplace_back(wa, scene_act);
+    }
+    for (int b = 1; b < w.m->nbody; ++b) {
+      if (w.m->body_rootid[b] != v.world_ids.body_id) continue;
+      map.body.emplace_back(b, b + body_offset);
+    }
+  }
+  view_stale_ = true;
+}
+
+const mjData* Simulation::data() const {
+  SyncView();
+  return data_.get();
+}
+
+void Simulation::SyncView() const {
+  if (shared_world() || !view_stale_) return;
+  if (!data_) data_.reset(mj_makeData(model_.get()));
+  // As the shared world's data reads after mj_step: the state is the new one, while positions,
+  // frames and actuator forces are of the state the step started from (mj_step computes them,
+  // then integrates). So the scene is computed from the saved start state (the current one before
+  // the first step), and then given the new state.
+  mjData* d = data_.get();
+  auto copy = [](const std::vector<std::pair<int, int>>& map, const mjtNum* from, mjtNum* to) {
+    for (const auto& [w, sc] : map) to[sc] = from[w];
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (size_t i = 0; i < vehicles_.size(); ++i) {
+      const World& w = worlds_[i];
+      const ViewMap& map = view_maps_[i];
+      const bool start = pass == 0 && !w.saved_qpos.empty();
+      copy(map.qpos, start ? w.saved_qpos.data() : w.d->qpos, d->qpos);
+      copy(map.qvel, start ? w.saved_qvel.data() : w.d->qvel, d->qvel);
+      copy(map.act, start ? w.saved_act.data() : w.d->act, d->act);
+      if (pass == 1) continue;
+      copy(map.qvel, w.d->qacc_warmstart, d->qacc_warmstart);
+      copy(map.ctrl, w.d->ctrl, d->ctrl);
+      for (const auto& [wb, sb] : map.body) mju_copy(d->xfrc_applied + 6 * sb, w.d->xfrc_applied + 6 * wb, 6);
+    }
+    if (pass == 1) break;
+    if (target_mocap_id_ >= 0) {  // where the step put it: at its start time
+      const Eigen::Vector3d tp = scenario_.target.PositionAt(std::max<long>(step_ - 1, 0) * dt_);
+      for (int k = 0; k < 3; ++k) d->mocap_pos[3 * target_mocap_id_ + k] = tp[k];
+    }
+    mj_forward(model_.get(), d);
+  }
+  d->time = worlds_.empty() ? time_s() : worlds_[0].d->time;  // mj_step's sum of time steps
+  view_stale_ = false;
 }
 
 Simulation::~Simulation() = default;
@@ -178,8 +323,8 @@ Eigen::Vector3d Simulation::target_velocity() const {
 }
 
 void Simulation::ReadTruth(VehicleRuntime& v) {
-  const mjtNum* q = data_->qpos + v.qpos_adr;
-  const mjtNum* w = data_->qvel + v.qvel_adr;
+  const mjtNum* q = v.world_data->qpos + v.world_ids.qpos_adr;
+  const mjtNum* w = v.world_data->qvel + v.world_ids.qvel_adr;
   v.truth.position_m = Eigen::Vector3d(q[0], q[1], q[2]);
   v.truth.attitude = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized();
   // Free joint: linear velocity in the world frame, angular velocity in the body frame.
@@ -316,9 +461,10 @@ void Simulation::LowLevelTick() {
   ForEachVehicle([&](int i) {
     VehicleRuntime& v = vehicles_[i];
     v.estimate = v.mocap->Estimate(t, v.truth);
-    double* ctrl = data_->ctrl;
+    double* ctrl = v.world_data->ctrl;
+    const int* actuator = v.world_ids.actuator_ids;
     if (v.crashed || !v.alive) {
-      for (int r = 0; r < 4; ++r) ctrl[v.actuator_ids[r]] = 0.0;
+      for (int r = 0; r < 4; ++r) ctrl[actuator[r]] = 0.0;
       return;
     }
     if (!tactic_phase) {
@@ -342,7 +488,7 @@ void Simulation::LowLevelTick() {
     const auto& u = v.controller->output().u;
     for (int r = 0; r < 4; ++r) {
       const double c = v.motor_failed[r] || !std::isfinite(u[r]) ? 0.0 : u[r];
-      ctrl[v.actuator_ids[r]] = c;
+      ctrl[actuator[r]] = c;
     }
   }, parallel_team_);
   // Safety interventions are counted per vehicle in the parallel part; the team's total here.
@@ -384,16 +530,21 @@ void Simulation::ApplyFaults() {
 }
 
 // Taken out of the arena: motors off, no contacts any more (it must not lie on the floor as an
-// obstacle under the others' path); it falls through the floor and is parked below it.
+// obstacle under the others' path); it falls through the floor and is parked below it. The
+// composed scene is told too, so it shows the same model either way.
 void Simulation::TakeOutOfArena(VehicleRuntime& v) {
   v.alive = false;
   for (bool& m : v.motor_failed) m = true;
-  for (int g = 0; g < model_->ngeom; ++g) {
-    if (model_->body_rootid[model_->geom_bodyid[g]] == v.body_id) {
-      model_->geom_contype[g] = 0;
-      model_->geom_conaffinity[g] = 0;
+  auto no_contacts = [](mjModel* m, int root) {
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->body_rootid[m->geom_bodyid[g]] == root) {
+        m->geom_contype[g] = 0;
+        m->geom_conaffinity[g] = 0;
+      }
     }
-  }
+  };
+  no_contacts(v.world_model, v.world_ids.body_id);
+  if (v.world_model != model_.get()) no_contacts(model_.get(), v.body_id);
 }
 
 void Simulation::Crash(int i, const std::string& why) {
@@ -407,25 +558,32 @@ void Simulation::Crash(int i, const std::string& why) {
   Event(v.name, "crash", why);
 }
 
-void Simulation::SaveStepState() {
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
+void Simulation::SaveStepState(World& w) {
+  const mjModel* m = w.m;
+  const mjData* d = w.d;
   auto save = [](std::vector<mjtNum>& to, const mjtNum* from, int n) { to.assign(from, from + n); };
-  save(saved_qpos_, d->qpos, m->nq);
-  save(saved_qvel_, d->qvel, m->nv);
-  save(saved_act_, d->act, m->na);
-  save(saved_warmstart_, d->qacc_warmstart, m->nv);
-  save(saved_ctrl_, d->ctrl, m->nu);
-  save(saved_xfrc_, d->xfrc_applied, 6 * m->nbody);
-  save(saved_qfrc_, d->qfrc_applied, m->nv);
-  save(saved_mocap_pos_, d->mocap_pos, 3 * m->nmocap);
-  save(saved_mocap_quat_, d->mocap_quat, 4 * m->nmocap);
-  saved_time_ = d->time;
+  save(w.saved_qpos, d->qpos, m->nq);
+  save(w.saved_qvel, d->qvel, m->nv);
+  save(w.saved_act, d->act, m->na);
+  save(w.saved_warmstart, d->qacc_warmstart, m->nv);
+  save(w.saved_ctrl, d->ctrl, m->nu);
+  save(w.saved_xfrc, d->xfrc_applied, 6 * m->nbody);
+  save(w.saved_qfrc, d->qfrc_applied, m->nv);
+  save(w.saved_mocap_pos, d->mocap_pos, 3 * m->nmocap);
+  save(w.saved_mocap_quat, d->mocap_quat, 4 * m->nmocap);
+  w.saved_time = d->time;
 }
 
-bool Simulation::RecoverFromMujocoReset() {
-  const mjModel* m = model_.get();
-  mjData* d = data_.get();
+void Simulation::StepWorld(World& w) {
+  SaveStepState(w);
+  mj_step(w.m, w.d);
+  // Each redo takes at least one more vehicle out (or all of them).
+  for (size_t redo = 0; redo <= w.members.size() && RecoverFromMujocoReset(w); ++redo) mj_step(w.m, w.d);
+}
+
+bool Simulation::RecoverFromMujocoReset(World& w) {
+  const mjModel* m = w.m;
+  mjData* d = w.d;
   const int kinds[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
   int kind = -1;
   for (int w : kinds) {
@@ -445,16 +603,16 @@ bool Simulation::RecoverFromMujocoReset() {
     body = m->dof_bodyid[info];
   }
   auto restore = [](const std::vector<mjtNum>& from, mjtNum* to) { std::copy(from.begin(), from.end(), to); };
-  restore(saved_qpos_, d->qpos);
-  restore(saved_qvel_, d->qvel);
-  restore(saved_act_, d->act);
-  restore(saved_warmstart_, d->qacc_warmstart);
-  restore(saved_ctrl_, d->ctrl);
-  restore(saved_xfrc_, d->xfrc_applied);
-  restore(saved_qfrc_, d->qfrc_applied);
-  restore(saved_mocap_pos_, d->mocap_pos);
-  restore(saved_mocap_quat_, d->mocap_quat);
-  d->time = saved_time_;
+  restore(w.saved_qpos, d->qpos);
+  restore(w.saved_qvel, d->qvel);
+  restore(w.saved_act, d->act);
+  restore(w.saved_warmstart, d->qacc_warmstart);
+  restore(w.saved_ctrl, d->ctrl);
+  restore(w.saved_xfrc, d->xfrc_applied);
+  restore(w.saved_qfrc, d->qfrc_applied);
+  restore(w.saved_mocap_pos, d->mocap_pos);
+  restore(w.saved_mocap_quat, d->mocap_quat);
+  d->time = w.saved_time;
   // Out go the vehicle the number belongs to and any other whose state is already bad; if none
   // can be named, every vehicle (the world itself went bad).
   auto bad = [](const mjtNum* x, int n) {
@@ -464,16 +622,16 @@ bool Simulation::RecoverFromMujocoReset() {
     return false;
   };
   std::vector<int> out;
-  for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
+  for (int i : w.members) {
     const VehicleRuntime& v = vehicles_[i];
     if (!v.alive && v.crashed) continue;  // already out
-    if ((body >= 0 && m->body_rootid[body] == v.body_id) || bad(d->qpos + v.qpos_adr, 7) ||
-        bad(d->qvel + v.qvel_adr, 6)) {
+    if ((body >= 0 && m->body_rootid[body] == v.world_ids.body_id) || bad(d->qpos + v.world_ids.qpos_adr, 7) ||
+        bad(d->qvel + v.world_ids.qvel_adr, 6)) {
       out.push_back(i);
     }
   }
   if (out.empty()) {
-    for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
+    for (int i : w.members) {
       if (vehicles_[i].alive || !vehicles_[i].crashed) out.push_back(i);
     }
   }
@@ -483,19 +641,19 @@ bool Simulation::RecoverFromMujocoReset() {
     Crash(i, "non-finite state");
     // Parked at rest under the floor below its last finite horizontal position, motors off and
     // no external wrench; its subtree's dofs come to rest too.
-    mjtNum* q = d->qpos + v.qpos_adr;
+    mjtNum* q = d->qpos + v.world_ids.qpos_adr;
     for (int k = 0; k < 2; ++k) q[k] = std::abs(q[k]) <= 1e6 ? q[k] : 0.0;
     q[2] = -kRemovedParkDepthM;
     q[3] = 1.0;
     q[4] = q[5] = q[6] = 0.0;
     for (int dof = 0; dof < m->nv; ++dof) {
-      if (m->body_rootid[m->dof_bodyid[dof]] != v.body_id) continue;
+      if (m->body_rootid[m->dof_bodyid[dof]] != v.world_ids.body_id) continue;
       d->qvel[dof] = d->qacc_warmstart[dof] = d->qfrc_applied[dof] = 0.0;
     }
     for (int b = 0; b < m->nbody; ++b) {
-      if (m->body_rootid[b] == v.body_id) mju_zero(d->xfrc_applied + 6 * b, 6);
+      if (m->body_rootid[b] == v.world_ids.body_id) mju_zero(d->xfrc_applied + 6 * b, 6);
     }
-    for (int r = 0; r < 4; ++r) d->ctrl[v.actuator_ids[r]] = 0.0;
+    for (int r = 0; r < 4; ++r) d->ctrl[v.world_ids.actuator_ids[r]] = 0.0;
   }
   return true;
 }
@@ -503,9 +661,10 @@ bool Simulation::RecoverFromMujocoReset() {
 void Simulation::AfterPhysics(int i) {
   VehicleRuntime& v = vehicles_[i];
   // A removed vehicle that has fallen kRemovedParkDepth under the floor stays there, at rest.
-  if (!v.alive && data_->qpos[v.qpos_adr + 2] <= -kRemovedParkDepthM) {
-    data_->qpos[v.qpos_adr + 2] = -kRemovedParkDepthM;
-    for (int k = 0; k < 6; ++k) data_->qvel[v.qvel_adr + k] = 0.0;
+  mjData* d = v.world_data;
+  if (!v.alive && d->qpos[v.world_ids.qpos_adr + 2] <= -kRemovedParkDepthM) {
+    d->qpos[v.world_ids.qpos_adr + 2] = -kRemovedParkDepthM;
+    for (int k = 0; k < 6; ++k) d->qvel[v.world_ids.qvel_adr + k] = 0.0;
   }
   ReadTruth(v);
   if (v.crashed) return;
@@ -529,6 +688,37 @@ void Simulation::CheckContacts() {
     if (a >= 0 && b >= 0) {
       Crash(a, "collision with " + vehicles_[b].name);
       Crash(b, "collision with " + vehicles_[a].name);
+    }
+  }
+}
+
+// MuJoCo's own test for two cages in one world: they may collide (contype of one and conaffinity
+// of the other share a bit), and their centres, as placed by this step's kinematics
+// (geom_xpos, before integration), are no farther apart than the radii plus the larger margin
+// (MuJoCo 2.2.2 mj_collideGeoms and the sphere-sphere test of engine_collision_primitive.c). A
+// cage that is not a sphere counts as its bounding sphere (geom_rbound).
+void Simulation::CheckCageOverlaps() {
+  const int n = static_cast<int>(vehicles_.size());
+  for (int a = 0; a < n; ++a) {
+    const VehicleRuntime& va = vehicles_[a];
+    const int ga = va.world_ids.cage_geom;
+    if (ga < 0) continue;
+    const mjModel* ma = va.world_model;
+    const mjtNum* pa = va.world_data->geom_xpos + 3 * ga;
+    const mjtNum ra = ma->geom_type[ga] == mjGEOM_SPHERE ? ma->geom_size[3 * ga] : ma->geom_rbound[ga];
+    for (int b = a + 1; b < n; ++b) {
+      const VehicleRuntime& vb = vehicles_[b];
+      const int gb = vb.world_ids.cage_geom;
+      if (gb < 0) continue;
+      const mjModel* mb = vb.world_model;
+      if (!(ma->geom_contype[ga] & mb->geom_conaffinity[gb]) && !(mb->geom_contype[gb] & ma->geom_conaffinity[ga])) {
+        continue;
+      }
+      const mjtNum rb = mb->geom_type[gb] == mjGEOM_SPHERE ? mb->geom_size[3 * gb] : mb->geom_rbound[gb];
+      const mjtNum margin = std::max(ma->geom_margin[ga], mb->geom_margin[gb]);
+      if (mju_dist3(pa, vb.world_data->geom_xpos + 3 * gb) > margin + ra + rb) continue;
+      Crash(a, "collision with " + vb.name);
+      Crash(b, "collision with " + va.name);
     }
   }
 }
@@ -584,7 +774,7 @@ void Simulation::LogTick() {
     for (int k = 0; k < 3; ++k) row.push_back(rpy[k]);
     for (int k = 0; k < 3; ++k) row.push_back(v.setpoint.position_m[k]);
     row.push_back(v.setpoint.yaw_rad);
-    for (int r = 0; r < 4; ++r) row.push_back(data_->ctrl[v.actuator_ids[r]]);
+    for (int r = 0; r < 4; ++r) row.push_back(v.world_data->ctrl[v.world_ids.actuator_ids[r]]);
     texts.push_back(v.mode);
     row.push_back(v.crashed ? 1.0 : 0.0);
     // kReportColumns (src/tactic/report.h), in its order.
@@ -609,7 +799,7 @@ void Simulation::LogTick() {
 
 void Simulation::Step() {
   const double t = time_s();
-  if (target_mocap_id_ >= 0) {
+  if (target_mocap_id_ >= 0 && shared_world()) {  // per-vehicle worlds: SyncView places it
     const Eigen::Vector3d tp = target_position();
     for (int k = 0; k < 3; ++k) data_->mocap_pos[3 * target_mocap_id_ + k] = tp[k];
   }
@@ -620,32 +810,37 @@ void Simulation::Step() {
   if (step_ % steps_per_low_level_ == 0) LowLevelTick();
   if (step_ % steps_per_low_level_ == 0) SafetyTick();
 
-  mju_zero(data_->xfrc_applied, 6 * model_->nbody);
+  for (World& w : worlds_) mju_zero(w.d->xfrc_applied, 6 * w.m->nbody);
   if (wrench_source_) {
     for (size_t i = 0; i < vehicles_.size(); ++i) {
       force_[i].setZero();
       torque_[i].setZero();
     }
-    wrench_source_->Apply(t, dt_, model_.get(), data_.get(), vehicles_, &force_, &torque_);
+    wrench_source_->Apply(t, dt_, vehicles_, &force_, &torque_);
     for (size_t i = 0; i < vehicles_.size(); ++i) {
       if (!force_[i].allFinite() || !torque_[i].allFinite()) continue;  // never inject NaN
-      if (!vehicles_[i].alive) continue;  // out of the arena: at rest under the floor
-      mjtNum* x = data_->xfrc_applied + 6 * vehicles_[i].body_id;
+      const VehicleRuntime& v = vehicles_[i];
+      if (!v.alive) continue;  // out of the arena: at rest under the floor
+      mjtNum* x = v.world_data->xfrc_applied + 6 * v.world_ids.body_id;
       for (int k = 0; k < 3; ++k) {
         x[k] = force_[i][k];
         x[3 + k] = torque_[i][k];
       }
     }
   }
-  SaveStepState();
-  mj_step(model_.get(), data_.get());
-  // Each redo takes at least one more vehicle out (or all of them).
-  for (size_t redo = 0; redo <= vehicles_.size() && RecoverFromMujocoReset(); ++redo) {
-    mj_step(model_.get(), data_.get());
+  if (shared_world()) {
+    StepWorld(worlds_[0]);
+  } else {
+    ForEachVehicle([this](int i) { StepWorld(worlds_[i]); }, parallel_team_);
+    view_stale_ = true;
   }
   ++step_;
   ForEachVehicle([this](int i) { AfterPhysics(i); }, parallel_team_);
-  CheckContacts();
+  if (shared_world()) {
+    CheckContacts();
+  } else {
+    CheckCageOverlaps();
+  }
   for (const auto& o : observers_) o(*this);
 }
 

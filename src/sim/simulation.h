@@ -28,6 +28,7 @@
 #include "src/sim/compose.h"
 #include "src/sim/log.h"
 #include "src/sim/thread_pool.h"
+#include "src/vehicle/binding.h"
 #include "src/vehicle/qball_controller.h"
 
 namespace tacsim {
@@ -35,11 +36,18 @@ namespace tacsim {
 // Per-vehicle runtime view (read-only for observers).
 struct VehicleRuntime {
   std::string name;
+  // Ids in the composed scene (model(), data()): what renders, and what MuJoCo's tools load.
   int body_id = -1;
   int qpos_adr = -1, qvel_adr = -1;
   int actuator_ids[4] = {-1, -1, -1, -1};
   int site_ids[4] = {-1, -1, -1, -1};
   int cage_geom = -1;
+  // Where its physics runs (the scenario's physics_worlds): its own MuJoCo world, or the composed
+  // scene shared with the team, in which case these are model() and data() and world_ids are
+  // the ids above. Owned by the Simulation.
+  mjModel* world_model = nullptr;
+  mjData* world_data = nullptr;
+  VehicleBinding world_ids;
   VehicleParams params;
   std::unique_ptr<QballController> controller;
   std::unique_ptr<VehicleSensing> mocap;  // mocap + IMU + onboard estimator
@@ -70,9 +78,9 @@ struct VehicleRuntime {
 class WrenchSource {
  public:
   virtual ~WrenchSource() = default;
-  // Adds to force/torque (one entry per vehicle, pre-zeroed by the runner).
-  virtual void Apply(double t_s, double dt_s, const mjModel* m, const mjData* d,
-                     const std::vector<VehicleRuntime>& vehicles,
+  // Adds to force/torque (one entry per vehicle, pre-zeroed by the runner). Each vehicle's
+  // physics state is in its world_data, indexed by its world_ids.
+  virtual void Apply(double t_s, double dt_s, const std::vector<VehicleRuntime>& vehicles,
                      std::vector<Eigen::Vector3d>* force_n, std::vector<Eigen::Vector3d>* torque_nm) = 0;
 };
 
@@ -115,8 +123,14 @@ class Simulation {
 
   const Scenario& scenario() const { return scenario_; }
   const std::string& scene_xml() const { return scene_xml_; }
+  // The composed scene (every vehicle, the world and the target). With per-vehicle worlds its
+  // data is brought up to date from them (mj_forward) when asked for, so observers and renderers
+  // see one scene either way.
   const mjModel* model() const { return model_.get(); }
-  const mjData* data() const { return data_.get(); }
+  const mjData* data() const;
+  // The scenario's physics_worlds: every vehicle steps in its own MuJoCo world (false, the
+  // default), or the team shares the composed scene (true).
+  bool shared_world() const { return scenario_.physics_worlds == Scenario::PhysicsWorlds::kShared; }
   double time_s() const { return step_ * dt_; }
   const std::vector<VehicleRuntime>& vehicles() const { return vehicles_; }
   Eigen::Vector3d target_position() const;  // the truth [m] (zero without a target)
@@ -147,11 +161,28 @@ class Simulation {
   // (mj_checkPos/Vel/Acc). Step() saves the state before mj_step and, after such a reset,
   // restores it, takes the vehicle the bad value belongs to out of the arena (crashed,
   // "non-finite state") and redoes the step, so the others fly on.
-  void SaveStepState();
-  bool RecoverFromMujocoReset();
+  // One MuJoCo world and the vehicles stepping in it: the composed scene with the whole team, or
+  // one vehicle's own world.
+  struct World {
+    MjModelPtr own_model;  // a vehicle's own world; the shared world is model_ / data_
+    MjDataPtr own_data;
+    mjModel* m = nullptr;
+    mjData* d = nullptr;
+    std::vector<int> members;  // its vehicles
+    // SaveStepState(): what mj_step reads, as it was before the step.
+    std::vector<mjtNum> saved_qpos, saved_qvel, saved_act, saved_warmstart, saved_ctrl, saved_xfrc,
+        saved_qfrc, saved_mocap_pos, saved_mocap_quat;
+    mjtNum saved_time = 0.0;
+  };
+  void BuildWorlds();
+  void StepWorld(World& w);  // save, mj_step, recover (below)
+  void SaveStepState(World& w);
+  bool RecoverFromMujocoReset(World& w);
   void TakeOutOfArena(VehicleRuntime& v);
   void AfterPhysics(int i);  // vehicle i after mj_step: parking, truth, crash tests
-  void CheckContacts();      // cage-to-cage contacts end both vehicles
+  void CheckContacts();      // shared world: cage-to-cage contacts end both vehicles
+  void CheckCageOverlaps();  // per-vehicle worlds: the same test, between the worlds
+  void SyncView() const;     // the composed scene's data from the per-vehicle worlds
   void LogTick();
   void Event(const std::string& vehicle, const std::string& event, const std::string& detail);
   // f(i) for every vehicle on the pool (src/sim/thread_pool.h); f writes only vehicle i's state.
@@ -169,7 +200,7 @@ class Simulation {
   Scenario scenario_;
   std::string scene_xml_;
   MjModelPtr model_;
-  MjDataPtr data_;
+  mutable MjDataPtr data_;
   double dt_ = 0.001;
   long step_ = 0;
   long steps_per_low_level_ = 5, steps_per_tactic_ = 500, steps_per_log_ = 50;
@@ -192,10 +223,14 @@ class Simulation {
   long safety_interventions_ = 0;
   std::vector<std::string> safety_names_;
   std::vector<char> safety_gone_;  // crashed or removed: forgotten by every table
-  // SaveStepState(): what mj_step reads, as it was before the step.
-  std::vector<mjtNum> saved_qpos_, saved_qvel_, saved_act_, saved_warmstart_, saved_ctrl_,
-      saved_xfrc_, saved_qfrc_, saved_mocap_pos_, saved_mocap_quat_;
-  mjtNum saved_time_ = 0.0;
+  std::vector<World> worlds_;      // one (shared) or one per vehicle
+  // Per-vehicle worlds: the composed scene's data is made on first use and brought up to date
+  // when it is asked for after a step (SyncView); index maps from each vehicle's world into it.
+  struct ViewMap {
+    std::vector<std::pair<int, int>> qpos, qvel, ctrl, act, body;  // (world index, scene index)
+  };
+  std::vector<ViewMap> view_maps_;
+  mutable bool view_stale_ = false;
   std::unique_ptr<ThreadPool> pool_;
   bool deferring_ = false;                        // events go to deferred_ (parallel phases)
   std::vector<std::vector<EventRecord>> deferred_;  // per vehicle

@@ -86,7 +86,7 @@ TEST(AeroSource, GroundEffectNearTheFloorFromTheRightMujocoData) {
     }
     f[0].setZero();
     t[0].setZero();
-    source.Apply(sim.time_s(), 0.001, sim.model(), d, sim.vehicles(), &f, &t);
+    source.Apply(sim.time_s(), 0.001, sim.vehicles(), &f, &t);
     ASSERT_LT((f[0] - expected).norm(), 1e-9 + 1e-9 * expected.norm()) << sim.time_s();
     if (thrust > 5.0 && v.truth.position_m.z() < 0.2) {
       EXPECT_GT(f[0].z(), 0.01 * thrust);  // k(0.24 m) = 1.014 with the hubs below 0.24 m
@@ -285,7 +285,7 @@ TEST(AeroSource, TurbulenceOnlyIsTheGustThroughDragAndInflow) {
   const std::array<Eigen::Vector3d, 5> still = StillAir();
   double max_gust_effect = 0;
   for (int k = 0; k < 6000; ++k) {
-    twin.Apply(sim.time_s(), 0.001, sim.model(), sim.data(), sim.vehicles(), &f, &t);
+    twin.Apply(sim.time_s(), 0.001, sim.vehicles(), &f, &t);
     const Eigen::Vector3d gust = twin.model().gust_mps(0);
     const MjVehicle v = FromMujoco(sim.model(), sim.data(), "uav1");
     const aero::Wrench want = Formula(cfg, v.state, still, gust);

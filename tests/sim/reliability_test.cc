@@ -358,17 +358,17 @@ TEST(FaultTest, VehicleFailingMidMissionFallsAndIsReported) {
 // are 0 from the next low-level tick, no NaN reaches any motor column, and the other vehicle
 // flies on at 0.6 m as if nothing had happened. Injected through the runner's wrench hook at
 // t = 4 s on uav2: an absurd force (1e13 N, every step from then on), or NaN written into its
-// velocity (the hook's mjData is const for a reason; the test breaks it on purpose).
+// velocity (a wrench source should only read the state; the test writes it on purpose).
 class InjectingSource : public WrenchSource {
  public:
   explicit InjectingSource(bool nan_state) : nan_state_(nan_state) {}
-  void Apply(double t_s, double, const mjModel*, const mjData* d, const std::vector<VehicleRuntime>& vehicles,
+  void Apply(double t_s, double, const std::vector<VehicleRuntime>& vehicles,
              std::vector<Eigen::Vector3d>* force_n, std::vector<Eigen::Vector3d>*) override {
     if (t_s < 4.0 - 1e-9) return;
     if (!nan_state_) {
       (*force_n)[1] = Eigen::Vector3d(0, 0, 1e13);
     } else if (!done_) {
-      const_cast<mjData*>(d)->qvel[vehicles[1].qvel_adr + 2] = std::numeric_limits<double>::quiet_NaN();
+      vehicles[1].world_data->qvel[vehicles[1].world_ids.qvel_adr + 2] = std::numeric_limits<double>::quiet_NaN();
       done_ = true;
     }
   }
