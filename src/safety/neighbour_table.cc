@@ -51,13 +51,16 @@ void NeighbourTable::Candidates(const Eigen::Vector2d& xy, double range_m, std::
   const double range = range_m + MaxReach();
   const int64_t rings = static_cast<int64_t>(std::ceil(range / cell_m_));
   if ((2 * rings + 1) * (2 * rings + 1) > static_cast<int64_t>(cells_.size())) {
-    // More cells to probe than occupied cells: visit the occupied ones.
+    // More cells to probe than occupied cells: test every known sender's cell instead, in sender
+    // order (a cell's members are exactly the senders with its key).
     const int64_t cx = Cell(xy.x() - range), cx1 = Cell(xy.x() + range);
     const int64_t cy = Cell(xy.y() - range), cy1 = Cell(xy.y() + range);
-    for (const auto& [key, members] : cells_) {
-      const int64_t kx = key >> 32, ky = static_cast<int32_t>(key & 0xffffffffll);
-      if (kx >= cx && kx <= cx1 && ky >= cy && ky <= cy1) out->insert(out->end(), members.begin(), members.end());
+    for (size_t j = 0; j < has_.size(); ++j) {
+      if (!has_[j]) continue;
+      const int64_t kx = key_[j] >> 32, ky = static_cast<int32_t>(key_[j] & 0xffffffffll);
+      if (kx >= cx && kx <= cx1 && ky >= cy && ky <= cy1) out->push_back(static_cast<int>(j));
     }
+    return;
   } else {
     const int64_t cx = Cell(xy.x()), cy = Cell(xy.y());
     for (int64_t dx = -rings; dx <= rings; ++dx) {

@@ -40,6 +40,8 @@ SafetyFilter::SafetyFilter(const SafetyConfig& config, const PlantModel& plant, 
     : config_(config),
       predictor_(plant, config.step_s, config.Steps()),
       self_(self_index),
+      cos_tie_break_(std::cos(config.tie_break_rad)),
+      sin_tie_break_(std::sin(config.tie_break_rad)),
       qp_(Eigen::Vector3d(2.0, 2.0, 2.0 * kSlackWeight).asDiagonal().toDenseMatrix(), 64) {}
 
 bool SafetyFilter::RightOfWay(int other, const PredictedTrajectory& p) const {
@@ -68,7 +70,8 @@ Eigen::Vector2d SafetyFilter::SeparatingNormal(const Eigen::Vector2d& p, const E
   // be asked to stay there: ask it instead to be beside the obstacle, on its right-hand side
   // (d0 turned counter-clockwise: the right of a vehicle approaching along -d0).
   if (n.dot(d0) < 0.0) n = Eigen::Vector2d(-d0.y(), d0.x());
-  return Rotate(n, config_.tie_break_rad);
+  // Rotate(n, tie_break_rad), with its cosine and sine computed once.
+  return Eigen::Vector2d(cos_tie_break_ * n.x() - sin_tie_break_ * n.y(), sin_tie_break_ * n.x() + cos_tie_break_ * n.y());
 }
 
 void SafetyFilter::AddHalfPlane(int k, const Eigen::Vector2d& n, const Eigen::Vector2d& q, double r) {

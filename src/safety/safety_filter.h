@@ -96,6 +96,7 @@ class SafetyFilter {
   SafetyConfig config_;
   ClosedLoopPredictor predictor_;
   int self_;
+  double cos_tie_break_, sin_tie_break_;  // of config_.tie_break_rad
   mpc::QpSolver qp_;
   std::vector<Eigen::Vector2d> nominal_;  // own nominal prediction, samples 0..K
   std::vector<Eigen::Vector2d> lin_;      // where the half-planes are chosen (nominal, then deflected)

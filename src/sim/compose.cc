@@ -84,9 +84,22 @@ std::string OneLine(const char* error) {
   return out;
 }
 
+void DropGeoms(XMLElement* e, const std::set<std::string>& names) {
+  for (XMLElement* c = e->FirstChildElement(); c;) {
+    XMLElement* next = c->NextSiblingElement();
+    const char* name = c->Attribute("name");
+    if (std::strcmp(c->Name(), "geom") == 0 && name && names.count(name)) {
+      e->DeleteChild(c);
+    } else {
+      DropGeoms(c, names);
+    }
+    c = next;
+  }
+}
+
 }  // namespace
 
-std::string ComposeScene(const Scenario& sc, SceneUse use) {
+std::string ComposeScene(const Scenario& sc, SceneUse use, const std::set<std::string>& drop_geoms) {
   XMLDocument world;
   LoadXmlFile(sc.world_path, &world);
   XMLElement* root = world.RootElement();
@@ -195,6 +208,7 @@ std::string ComposeScene(const Scenario& sc, SceneUse use) {
     worldbody->InsertEndChild(t);
   }
 
+  if (!drop_geoms.empty()) DropGeoms(worldbody, drop_geoms);
   tinyxml2::XMLPrinter printer;
   world.Print(&printer);
   return std::string("<!-- Composed by tacsim from ") + sc.path + " -->\n" + printer.CStr();

@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <set>
 #include <string>
 
 #include "src/io/scenario.h"
@@ -22,7 +23,10 @@ enum class SceneUse {
 };
 
 // The composed MJCF text. Throws InputError for unreadable or malformed model/world files.
-std::string ComposeScene(const Scenario& scenario, SceneUse use = SceneUse::kPhysics);
+// `drop_geoms`: names (as composed, with their prefix) of geoms left out, anywhere in the world
+// body (a vehicle's world leaves out what only draws).
+std::string ComposeScene(const Scenario& scenario, SceneUse use = SceneUse::kPhysics,
+                         const std::set<std::string>& drop_geoms = {});
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }

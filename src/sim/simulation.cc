@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <set>
 #include <numbers>
 #include <sstream>
 
@@ -154,7 +156,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   wrench_source_ = MakeAeroWrenchSource(scenario_);  // nullptr without an `aero:` section
   SafetyBuild();
   pool_ = std::make_unique<ThreadPool>(scenario_.threads);
-  deferred_.resize(n);
+  deferred_.resize(2 * n);  // per vehicle; a second set for the per-vehicle worlds' pass (Step)
   cage_owner_.assign(model_->ngeom, -1);
   for (int i = 0; i < n; ++i) {
     if (vehicles_[i].cage_geom >= 0) cage_owner_[vehicles_[i].cage_geom] = i;
@@ -167,12 +169,41 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   for (World& w : worlds_) mj_forward(w.m, w.d);
   for (auto& v : vehicles_) {
     ReadTruth(v);
+    v.mocap->Observe(0.0, v.truth);  // step 0's sample (later ones: AfterPhysics)
     v.start_z_m = v.truth.position_m.z();
     v.estimate = v.truth;
     v.setpoint.position_m = v.truth.position_m;
     v.setpoint.yaw_rad = RollPitchYaw(v.truth.attitude)[2];
   }
 }
+
+namespace {
+
+// A vehicle's world without the geoms that only draw (named, contype and conaffinity 0: they
+// never collide), whose poses mj_step would otherwise compute every step. Only when leaving them
+// out changes no body's mass, inertia or frame, so the dynamics stay the same bit for bit;
+// nullptr when there is nothing to leave out or it would change them.
+MjModelPtr WithoutDrawnGeoms(const Scenario& one, const mjModel* full, const std::string& origin) {
+  std::set<std::string> drawn;
+  for (int g = 0; g < full->ngeom; ++g) {
+    const char* name = mj_id2name(full, mjOBJ_GEOM, g);
+    if (name && full->geom_contype[g] == 0 && full->geom_conaffinity[g] == 0) drawn.insert(name);
+  }
+  if (drawn.empty()) return nullptr;
+  MjModelPtr lean = LoadModelFromString(ComposeScene(one, SceneUse::kVehicleWorld, drawn), origin);
+  auto same = [](const mjtNum* a, const mjtNum* b, int n) { return std::memcmp(a, b, sizeof(mjtNum) * n) == 0; };
+  const int nb = full->nbody;
+  if (lean->nbody != nb || lean->nq != full->nq || lean->nv != full->nv || lean->nu != full->nu ||
+      !same(lean->body_mass, full->body_mass, nb) || !same(lean->body_inertia, full->body_inertia, 3 * nb) ||
+      !same(lean->body_ipos, full->body_ipos, 3 * nb) || !same(lean->body_iquat, full->body_iquat, 4 * nb) ||
+      !same(lean->body_pos, full->body_pos, 3 * nb) || !same(lean->body_quat, full->body_quat, 4 * nb) ||
+      !same(lean->dof_invweight0, full->dof_invweight0, full->nv) || lean->stat.meaninertia != full->stat.meaninertia) {
+    return nullptr;
+  }
+  return lean;
+}
+
+}  // namespace
 
 void Simulation::BuildWorlds() {
   const int n = static_cast<int>(vehicles_.size());
@@ -216,8 +247,13 @@ void Simulation::BuildWorlds() {
       one.vehicles = {cfg};
       one.target.motion = TargetConfig::Motion::kNone;
       Template t;
-      t.model = LoadModelFromString(ComposeScene(one, SceneUse::kVehicleWorld), scenario_.path + " (" + v.name + "'s world)");
+      const std::string origin = scenario_.path + " (" + v.name + "'s world)";
+      t.model = LoadModelFromString(ComposeScene(one, SceneUse::kVehicleWorld), origin);
       t.ids = VehicleBinding::FromModel(t.model.get(), v.name + "/", cfg.model_path);
+      if (MjModelPtr lean = WithoutDrawnGeoms(one, t.model.get(), origin)) {
+        t.model = std::move(lean);
+        t.ids = VehicleBinding::FromModel(t.model.get(), v.name + "/", cfg.model_path);
+      }
       // The world file's own bodies must not move: a movable object would be copied into every
       // vehicle's world.
       for (int dof = 0; dof < t.model->nv; ++dof) {
@@ -357,11 +393,15 @@ Observation Simulation::MakeObservation(int i, bool with_inbox) {
 }
 
 void Simulation::Event(const std::string& vehicle, const std::string& event, const std::string& detail) {
+  Event(vehicle, event, detail, time_s());
+}
+
+void Simulation::Event(const std::string& vehicle, const std::string& event, const std::string& detail, double t_s) {
   if (!event_sink_) return;
   if (deferring_) {
-    deferred_[t_vehicle].push_back(EventRecord{time_s(), vehicle, event, detail});
+    deferred_[t_vehicle].push_back(EventRecord{t_s, vehicle, event, detail});
   } else {
-    event_sink_(EventRecord{time_s(), vehicle, event, detail});
+    event_sink_(EventRecord{t_s, vehicle, event, detail});
   }
 }
 
@@ -547,15 +587,16 @@ void Simulation::TakeOutOfArena(VehicleRuntime& v) {
   if (v.world_model != model_.get()) no_contacts(model_.get(), v.body_id);
 }
 
-void Simulation::Crash(int i, const std::string& why) {
+void Simulation::Crash(int i, const std::string& why) { Crash(i, why, time_s()); }
+
+void Simulation::Crash(int i, const std::string& why, double t) {
   VehicleRuntime& v = vehicles_[i];
   if (v.crashed) return;
-  const double t = time_s();
   v.crashed = true;
   v.crash_time_s = t;
   v.mode = "crashed";
   metrics_->OnCrash(i, t);
-  Event(v.name, "crash", why);
+  Event(v.name, "crash", why, t);
 }
 
 void Simulation::SaveStepState(World& w) {
@@ -658,7 +699,7 @@ bool Simulation::RecoverFromMujocoReset(World& w) {
   return true;
 }
 
-void Simulation::AfterPhysics(int i) {
+void Simulation::AfterPhysics(int i, double t) {
   VehicleRuntime& v = vehicles_[i];
   // A removed vehicle that has fallen kRemovedParkDepth under the floor stays there, at rest.
   mjData* d = v.world_data;
@@ -667,6 +708,7 @@ void Simulation::AfterPhysics(int i) {
     for (int k = 0; k < 6; ++k) d->qvel[v.world_ids.qvel_adr + k] = 0.0;
   }
   ReadTruth(v);
+  v.mocap->Observe(t, v.truth);  // the next step's sample, at its start time t
   if (v.crashed) return;
   const double z = v.truth.position_m.z();
   if (z > scenario_.min_airborne_z_m) v.airborne = true;
@@ -674,11 +716,11 @@ void Simulation::AfterPhysics(int i) {
   // acos only when the tilt may exceed the bound (NaN fails the first test and is evaluated).
   const double tilt = up.z() >= cos_crash_tilt_ ? 0.0 : std::acos(std::clamp(up.z(), -1.0, 1.0));
   if (tilt > scenario_.crash_tilt_rad) {
-    Crash(i, "tilt " + Fmt(tilt) + " rad");
+    Crash(i, "tilt " + Fmt(tilt) + " rad", t);
   } else if (v.airborne && z < 0.5 * scenario_.min_airborne_z_m) {
-    Crash(i, "hit the floor at z " + Fmt(z) + " m");
+    Crash(i, "hit the floor at z " + Fmt(z) + " m", t);
   } else if (!v.truth.position_m.allFinite()) {
-    Crash(i, "non-finite state");
+    Crash(i, "non-finite state", t);
   }
 }
 
@@ -804,7 +846,8 @@ void Simulation::Step() {
     for (int k = 0; k < 3; ++k) data_->mocap_pos[3 * target_mocap_id_ + k] = tp[k];
   }
   ApplyFaults();
-  ForEachVehicle([this, t](int i) { vehicles_[i].mocap->Observe(t, vehicles_[i].truth); }, parallel_team_);
+  // The motion-capture samples of this step were taken at the end of the last one (AfterPhysics;
+  // the first in Build): the same truth at the same time, one pass over the vehicles fewer.
   if (step_ % steps_per_log_ == 0) LogTick();
   if (step_ % steps_per_tactic_ == 0 && t >= scenario_.takeoff_s - 1e-9) TacticTick();
   if (step_ % steps_per_low_level_ == 0) LowLevelTick();
@@ -828,14 +871,31 @@ void Simulation::Step() {
       }
     }
   }
+  const double t_next = (step_ + 1) * dt_;
   if (shared_world()) {
     StepWorld(worlds_[0]);
+    ForEachVehicle([this, t_next](int i) { AfterPhysics(i, t_next); }, parallel_team_);
   } else {
-    ForEachVehicle([this](int i) { StepWorld(worlds_[i]); }, parallel_team_);
+    // Each vehicle's step and what follows it in one pass. Events are held, and those of the
+    // steps (at t) go out before those after them (at t + dt), in vehicle order each, as from
+    // the shared world's two passes.
+    const int n = static_cast<int>(vehicles_.size());
+    deferring_ = static_cast<bool>(event_sink_);
+    auto step_vehicle = [this, n, t_next](int i) {
+      t_vehicle = i;
+      StepWorld(worlds_[i]);
+      t_vehicle = n + i;
+      AfterPhysics(i, t_next);
+    };
+    if (parallel_team_ && pool_->size() > 1) {
+      pool_->ForEach(n, step_vehicle);
+    } else {
+      for (int i = 0; i < n; ++i) step_vehicle(i);
+    }
+    if (deferring_) FlushEvents();
     view_stale_ = true;
   }
   ++step_;
-  ForEachVehicle([this](int i) { AfterPhysics(i); }, parallel_team_);
   if (shared_world()) {
     CheckContacts();
   } else {

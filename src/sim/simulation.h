@@ -157,6 +157,7 @@ class Simulation {
   void LowLevelTick();
   void ApplyFaults();
   void Crash(int i, const std::string& why);  // once per vehicle: event, metrics, mode
+  void Crash(int i, const std::string& why, double t_s);  // the same at time t_s
   // MuJoCo resets the whole mjData when any qpos/qvel/qacc is non-finite or beyond mjMAXVAL
   // (mj_checkPos/Vel/Acc). Step() saves the state before mj_step and, after such a reset,
   // restores it, takes the vehicle the bad value belongs to out of the arena (crashed,
@@ -179,12 +180,15 @@ class Simulation {
   void SaveStepState(World& w);
   bool RecoverFromMujocoReset(World& w);
   void TakeOutOfArena(VehicleRuntime& v);
-  void AfterPhysics(int i);  // vehicle i after mj_step: parking, truth, crash tests
+  // Vehicle i after mj_step, at the new time t_s: parking, truth, the next mocap sample, crash
+  // tests.
+  void AfterPhysics(int i, double t_s);
   void CheckContacts();      // shared world: cage-to-cage contacts end both vehicles
   void CheckCageOverlaps();  // per-vehicle worlds: the same test, between the worlds
   void SyncView() const;     // the composed scene's data from the per-vehicle worlds
   void LogTick();
   void Event(const std::string& vehicle, const std::string& event, const std::string& detail);
+  void Event(const std::string& vehicle, const std::string& event, const std::string& detail, double t_s);
   // f(i) for every vehicle on the pool (src/sim/thread_pool.h); f writes only vehicle i's state.
   // Events raised meanwhile are held per vehicle and then emitted in vehicle order, as a serial
   // loop would have emitted them.
@@ -233,7 +237,7 @@ class Simulation {
   mutable bool view_stale_ = false;
   std::unique_ptr<ThreadPool> pool_;
   bool deferring_ = false;                        // events go to deferred_ (parallel phases)
-  std::vector<std::vector<EventRecord>> deferred_;  // per vehicle
+  std::vector<std::vector<EventRecord>> deferred_;  // per vehicle, twice (Step)
   std::vector<int> cage_owner_;                   // geom id -> vehicle whose cage it is, or -1
   double cos_crash_tilt_ = -1.0;                  // below it the tilt test is evaluated exactly
   bool parallel_team_ = false;                    // team large enough to share its work on the pool

@@ -5,9 +5,15 @@
 // on which thread ran which index. With one thread nothing is started and f runs inline, in
 // index order. f must not throw (the control loop never throws); if it does anyway, the run is
 // terminated rather than left with a half-updated team.
+// The runner calls ForEach a thousand times per simulated second or more, with little serial
+// work in between, and waking a sleeping thread costs tens of microseconds on a virtual machine.
+// So a worker that has just finished spins (yielding the core) for up to kSpin before it sleeps,
+// and so does the caller waiting for the workers.
 #ifndef TACSIM_SRC_SIM_THREAD_POOL_H_
 #define TACSIM_SRC_SIM_THREAD_POOL_H_
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -34,13 +40,15 @@ class ThreadPool {
   void Worker(int w);
   void RunChunk(int w) const;
 
+  static constexpr std::chrono::microseconds kSpin{200};
+
   int size_ = 1;
   std::vector<std::jthread> workers_;
   std::mutex mu_;
   std::condition_variable start_cv_, done_cv_;
-  long generation_ = 0;  // bumped once per ForEach
-  int pending_ = 0;      // workers still running the current generation
-  bool stop_ = false;
+  std::atomic<long> generation_{0};  // bumped once per ForEach (under mu_)
+  std::atomic<int> pending_{0};      // workers still running the current generation
+  bool stop_ = false;                // under mu_
   int n_ = 0;
   const std::function<void(int)>* f_ = nullptr;
 };
