@@ -36,9 +36,9 @@ endfunction()
 # After the last tacsim_module(): external libraries (through tacsim_common, which every folder
 # depends on) and the build-time include check every folder waits for.
 function(tacsim_finish_modules)
-  target_include_directories(tacsim_common INTERFACE "${PROJECT_SOURCE_DIR}")
-  target_compile_definitions(tacsim_common INTERFACE TACSIM_SOURCE_DIR="${TACSIM_SOURCE_DIR}")
-  target_link_libraries(tacsim_common INTERFACE mujoco::mujoco Eigen3::Eigen yaml-cpp spdlog::spdlog
+  target_include_directories(tacsim_common PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(tacsim_common PUBLIC TACSIM_SOURCE_DIR="${TACSIM_SOURCE_DIR}")
+  target_link_libraries(tacsim_common PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp spdlog::spdlog
                         PkgConfig::TINYXML2 PkgConfig::OSMESA ${CMAKE_DL_LIBS})
   file(GLOB_RECURSE files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.h" "${PROJECT_SOURCE_DIR}/src/*.cc")
   set(stamp "${PROJECT_BINARY_DIR}/layering.stamp")

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/tactic/registry.h"
 
 namespace tacsim {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "src/io/paths.h"
+#include "src/common/paths.h"
 #include "src/tactic/diagnostics.h"
 
 namespace tacsim::encircle {

@@ -12,7 +12,7 @@
 #include "controllers/encircle/target_estimator.h"
 #include "src/tactic/sampled_path.h"
 #include "src/tactic/tactic.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::encircle {
 

@@ -24,7 +24,7 @@
 #include "controllers/formation/route.h"
 #include "src/tactic/sampled_path.h"
 #include "src/tactic/tactic.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/mpc/linear_mpc.h"
 
 namespace tacsim::formation {

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "src/tactic/tactic.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::hover {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "src/tactic/tactic.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/tactic/diagnostics.h"
 
 namespace tacsim::waypoints {

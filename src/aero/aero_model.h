@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::aero {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iomanip>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
 namespace {

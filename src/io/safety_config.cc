@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
 

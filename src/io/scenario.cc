@@ -5,8 +5,8 @@
 #include <numbers>
 #include <set>
 
-#include "src/io/paths.h"
-#include "src/io/yaml_reader.h"
+#include "src/common/paths.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
 namespace fs = std::filesystem;

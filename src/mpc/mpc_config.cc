@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::mpc {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::mpc {
 namespace {

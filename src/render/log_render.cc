@@ -8,9 +8,9 @@
 
 #include "src/io/log_table.h"
 #include "src/io/run_info.h"
-#include "src/io/paths.h"
+#include "src/common/paths.h"
 #include "src/common/error.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
 #include "src/render/run_series.h"
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "src/common/error.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/tactic/diagnostics.h"
 #include "src/tactic/report.h"
 

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "src/io/run_info.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::render {
 

@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "src/io/paths.h"
+#include "src/common/paths.h"
 #include "src/common/error.h"
 
 namespace tacsim {

@@ -8,7 +8,7 @@
 
 #include "src/common/seed.h"
 #include "src/io/plant_model.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/aero_source.h"
 #include "src/vehicle/binding.h"
 

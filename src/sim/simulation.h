@@ -20,7 +20,7 @@
 
 #include "src/tactic/tactic.h"
 #include "src/sim/metrics.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/io/scenario.h"
 #include "src/safety/safety_filter.h"
 #include "src/sensing/comms.h"

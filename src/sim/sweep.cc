@@ -16,8 +16,8 @@
 #include <sstream>
 
 #include "src/io/scenario.h"
-#include "src/io/paths.h"
-#include "src/io/yaml_reader.h"
+#include "src/common/paths.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
 
 namespace tacsim {

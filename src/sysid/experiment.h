@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sysid/arx.h"
 #include "src/sysid/identify.h"
 #include "src/sysid/signals.h"

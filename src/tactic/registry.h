@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/tactic/tactic.h"
 
 namespace tacsim {

@@ -17,7 +17,7 @@
 
 #include "controllers/registry.h"
 #include "controllers/encircle/polar.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "tests/harness/tactic_harness.h"
 
 namespace tacsim::encircle::testing {

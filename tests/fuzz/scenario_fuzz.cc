@@ -10,7 +10,7 @@
 #include <string>
 
 #include "src/io/scenario.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "controllers/registry.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "tests/harness/tactic_harness.h"
 
 namespace tacsim {

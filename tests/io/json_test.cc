@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "controllers/registry.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/simulation.h"
 
 namespace tacsim {

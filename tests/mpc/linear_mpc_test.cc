@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <random>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/mpc/linear_model.h"
 #include "src/mpc/mpc_config.h"
 

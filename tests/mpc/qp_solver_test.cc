@@ -10,7 +10,7 @@
 #include <optional>
 #include <random>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::mpc {
 namespace {

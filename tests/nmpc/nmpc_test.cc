@@ -10,7 +10,7 @@
 
 #include "controllers/encircle_nmpc/encircle_nmpc.h"
 #include "controllers/encircle_nmpc/polar_model.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/mpc/linear_mpc.h"
 #include "src/mpc/nonlinear_mpc.h"
 #include "tests/encircle/linear_team_sim.h"

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "tests/render/render_test_util.h"
 
 namespace tacsim::render {

@@ -10,7 +10,7 @@
 
 #include "controllers/registry.h"
 #include "src/io/scenario.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/simulation.h"
 
 namespace tacsim {

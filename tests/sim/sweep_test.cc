@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "controllers/registry.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
 namespace {

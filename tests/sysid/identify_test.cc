@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sysid/output_error.h"
 #include "src/sysid/signals.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim::sysid {
 namespace {

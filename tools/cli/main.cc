@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "src/common/error.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
 #include "tools/cli/commands.h"
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "controllers/registry.h"
-#include "src/io/paths.h"
-#include "src/io/yaml_reader.h"
+#include "src/common/paths.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
 #include "src/sim/compose.h"
 #include "src/sim/sweep.h"

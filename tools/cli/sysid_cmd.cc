@@ -9,7 +9,7 @@
 
 #include "controllers/registry.h"
 #include "src/sysid/sysid_run.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
 #include "tools/cli/commands.h"
 

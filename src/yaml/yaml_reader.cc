@@ -1,6 +1,6 @@
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
-#include "src/io/paths.h"
+#include "src/common/paths.h"
 
 #include <algorithm>
 #include <charconv>

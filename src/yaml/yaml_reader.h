@@ -3,8 +3,8 @@
 // Every read names the key; every error names file, line and key path, and says what was
 // expected. Keys that are present but never read are errors too (with the closest valid key
 // suggested), so a misspelt key never silently falls back to a default.
-#ifndef TACSIM_SRC_IO_YAML_READER_H_
-#define TACSIM_SRC_IO_YAML_READER_H_
+#ifndef TACSIM_SRC_YAML_YAML_READER_H_
+#define TACSIM_SRC_YAML_YAML_READER_H_
 
 #include <yaml-cpp/yaml.h>
 
@@ -155,4 +155,4 @@ void ApplyOverride(YAML::Node root, const std::string& assignment);
 
 }  // namespace tacsim
 
-#endif  // TACSIM_SRC_IO_YAML_READER_H_
+#endif  // TACSIM_SRC_YAML_YAML_READER_H_

@@ -1,4 +1,4 @@
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 #include <gtest/gtest.h>
 

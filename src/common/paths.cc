@@ -1,4 +1,4 @@
-#include "src/io/paths.h"
+#include "src/common/paths.h"
 
 #include <system_error>
 
