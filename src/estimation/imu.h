@@ -11,6 +11,8 @@
 
 namespace tacsim {
 
+class YamlMap;
+
 // Defaults: InvenSense MPU-6000/6050 (Product Specification PS-MPU-6000A-00 rev. 3.4, sec. 6.1
 // and 6.2): gyro rate noise spectral density 0.005 deg/s/sqrt(Hz), accelerometer noise power
 // spectral density 400 ug/sqrt(Hz). That datasheet gives no bias instability: the random-walk
@@ -26,6 +28,10 @@ struct ImuConfig {
   double gyro_bias_init_radps = 0.002;                   // residual turn-on bias, std per axis (assumed)
   bool ideal = false;                                    // no noise, no bias (error-budget baseline)
 };
+
+// Reads a scenario's `imu:` section over `c` (absent keys keep c's value); errors name file, line
+// and key.
+void ReadImuConfig(YamlMap& m, ImuConfig* c);
 
 struct ImuSample {
   double t_s = 0.0;                                      // end of the interval [s]

@@ -29,12 +29,18 @@
 
 namespace tacsim {
 
+class YamlMap;
+
 struct EstimatorConfig {
   enum class Type { kLowpass, kEkf };
   Type type = Type::kLowpass;      // lowpass: the old path (mocap differencing + low-pass)
   bool compensate_latency = true;  // false: frames fused as if captured on arrival
   double latency_s = -1.0;         // the filter's fusion horizon lag; < 0: the mocap latency
 };
+
+// Reads a scenario's `estimator:` section over `c` (absent keys keep c's value); errors name
+// file, line and key.
+void ReadEstimatorConfig(YamlMap& m, EstimatorConfig* c);
 
 // Noise figures the filter is tuned with (normally the sensors' own, see MocapImuEkf::Tuning).
 struct EkfTuning {

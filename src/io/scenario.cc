@@ -60,61 +60,6 @@ std::string ResolveDataPath(const std::string& path, const std::string& relative
 
 namespace {
 
-void ReadAxisGains(YamlMap& m, AxisPidGains* g) {
-  g->kp = m.Number("kp", g->kp, Range::NonNegative());
-  g->ki = m.Number("ki", g->ki, Range::NonNegative());
-  g->kd = m.Number("kd", g->kd, Range::NonNegative());
-  g->setpoint_weight = m.Number("setpoint_weight", g->setpoint_weight, Range::Closed(0.0, 10.0));
-  g->integral_limit = m.Number("integral_limit", g->integral_limit, Range::NonNegative());
-  m.Finish();
-}
-
-void ReadGains(YamlMap& m, QballGains* g) {
-  if (m.Has("x")) { YamlMap x = m.Map("x"); ReadAxisGains(x, &g->x); } else m.Skip("x");
-  if (m.Has("y")) { YamlMap y = m.Map("y"); ReadAxisGains(y, &g->y); } else m.Skip("y");
-  if (m.Has("z")) { YamlMap z = m.Map("z"); ReadAxisGains(z, &g->z); } else m.Skip("z");
-  g->att_kp = m.Number("att_kp", g->att_kp, Range::Positive());
-  g->att_kd = m.Number("att_kd", g->att_kd, Range::NonNegative());
-  g->yaw_kp = m.Number("yaw_kp", g->yaw_kp, Range::NonNegative());
-  g->yaw_kd = m.Number("yaw_kd", g->yaw_kd, Range::NonNegative());
-  g->max_tilt_rad = m.Number("max_tilt_rad", g->max_tilt_rad, {0.0, 1.2, true, false});
-  g->max_climb_accel_mps2 = m.Number("max_climb_accel_mps2", g->max_climb_accel_mps2, Range::Positive());
-  m.Finish();
-}
-
-void ReadMocap(YamlMap& m, MocapConfig* c) {
-  c->rate_hz = m.Number("rate_hz", c->rate_hz, Range::Positive());
-  c->position_noise_m = m.Number("position_noise_m", c->position_noise_m, Range::Closed(0, 1));
-  c->attitude_noise_rad = m.Number("attitude_noise_rad", c->attitude_noise_rad, Range::Closed(0, 0.5));
-  c->gyro_noise_radps = m.Number("gyro_noise_radps", c->gyro_noise_radps, Range::Closed(0, 5));
-  c->latency_s = m.Number("latency_s", c->latency_s, Range::Closed(0, 1));
-  c->velocity_cutoff_hz = m.Number("velocity_cutoff_hz", c->velocity_cutoff_hz, Range::Positive());
-  // Gilbert's burst model needs a / (a + 1/L) = p with a <= 1: p <= L / (L + 1), so p <= 0.5 always works.
-  c->dropout_prob = m.Number("dropout_prob", c->dropout_prob, Range::Closed(0, 0.5));
-  c->dropout_burst_frames = m.Number("dropout_burst_frames", c->dropout_burst_frames, Range::Closed(1, 1000));
-  m.Finish();
-}
-
-void ReadImu(YamlMap& m, ImuConfig* c) {
-  c->ideal = m.Bool("ideal", c->ideal);
-  c->accel_noise_density = m.Number("accel_noise_density", c->accel_noise_density, Range::Closed(0, 1));
-  c->accel_bias_random_walk = m.Number("accel_bias_random_walk", c->accel_bias_random_walk, Range::Closed(0, 1));
-  c->accel_bias_init_mps2 = m.Number("accel_bias_init_mps2", c->accel_bias_init_mps2, Range::Closed(0, 2));
-  c->gyro_noise_density = m.Number("gyro_noise_density", c->gyro_noise_density, Range::Closed(0, 0.1));
-  c->gyro_bias_random_walk = m.Number("gyro_bias_random_walk", c->gyro_bias_random_walk, Range::Closed(0, 0.1));
-  c->gyro_bias_init_radps = m.Number("gyro_bias_init_radps", c->gyro_bias_init_radps, Range::Closed(0, 0.5));
-  m.Finish();
-}
-
-void ReadEstimator(YamlMap& m, EstimatorConfig* c) {
-  const std::string type = m.String("type", c->type == EstimatorConfig::Type::kEkf ? "ekf" : "lowpass",
-                                    {"ekf", "lowpass"});
-  c->type = type == "ekf" ? EstimatorConfig::Type::kEkf : EstimatorConfig::Type::kLowpass;
-  c->compensate_latency = m.Bool("compensate_latency", c->compensate_latency);
-  if (m.Has("latency_s")) c->latency_s = m.Number("latency_s", std::nullopt, Range::Closed(0, 1)); else m.Skip("latency_s");
-  m.Finish();
-}
-
 // `base` with `over` merged in: maps merge key by key (recursively), anything else
 // in `over` (scalars, lists) replaces the value in `base`. Keys compare by name: yaml-cpp's
 // operator[] with a Node key compares node identity, so merging through it would keep both
@@ -179,13 +124,13 @@ void ReadVehicleCommon(YamlMap& m, const std::string& file, VehicleConfig* v) {
     m.Skip("plant_model");
   }
   YamlMap gains = m.OptionalMap("gains");
-  ReadGains(gains, &v->gains);
+  ReadQballGains(gains, &v->gains);
   YamlMap mocap = m.OptionalMap("mocap");
-  ReadMocap(mocap, &v->mocap);
+  ReadMocapConfig(mocap, &v->mocap);
   YamlMap imu = m.OptionalMap("imu");
-  ReadImu(imu, &v->imu);
+  ReadImuConfig(imu, &v->imu);
   YamlMap estimator = m.OptionalMap("estimator");
-  ReadEstimator(estimator, &v->estimator);
+  ReadEstimatorConfig(estimator, &v->estimator);
   if (m.Has("tactic")) {
     YamlMap t = m.Map("tactic");
     ReadTactic(t, v);
@@ -287,10 +232,7 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   s.sensing_radius_m = sensing.Number("radius_m", s.sensing_radius_m, Range::Positive());
   sensing.Finish();
   YamlMap comms = root.OptionalMap("comms");
-  s.comms.radius_m = comms.Number("radius_m", s.comms.radius_m, Range::Positive());
-  s.comms.latency_s = comms.Number("latency_s", s.comms.latency_s, Range::Closed(0, 10));
-  s.comms.loss_prob = comms.Number("loss_prob", s.comms.loss_prob, {0.0, 1.0, false, true});
-  comms.Finish();
+  ReadCommsConfig(comms, &s.comms);
   YamlMap crash = root.OptionalMap("crash");
   s.crash_tilt_rad = crash.Number("tilt_rad", s.crash_tilt_rad, Range::Closed(0.1, 3.2));
   s.min_airborne_z_m = crash.Number("min_airborne_z_m", s.min_airborne_z_m, Range::Positive());

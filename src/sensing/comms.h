@@ -11,11 +11,17 @@
 
 namespace tacsim {
 
+class YamlMap;
+
 struct CommsConfig {
   double radius_m = 1e9;       // range [m] (unlimited by default)
   double latency_s = 0.0;      // delivery delay [s]
   double loss_prob = 0.0;      // probability that one copy is lost [0, 1)
 };
+
+// Reads the scenario's `comms:` section over `c` (absent keys keep c's value); errors name file,
+// line and key.
+void ReadCommsConfig(YamlMap& m, CommsConfig* c);
 
 struct CommsStats {
   long sent = 0;               // broadcasts

@@ -13,6 +13,8 @@
 
 namespace tacsim {
 
+class YamlMap;
+
 struct MocapConfig {
   double rate_hz = 100.0;              // frame rate [Hz]; frames are captured at the first physics
                                        // step at or after each frame instant (jitter < 1 step)
@@ -24,6 +26,10 @@ struct MocapConfig {
   double dropout_prob = 0.0;           // long-run fraction of frames lost [0, 0.5]
   double dropout_burst_frames = 1.0;   // mean length of a run of lost frames [frames]
 };
+
+// Reads a scenario's `mocap:` section over `c` (absent keys keep c's value); errors name file,
+// line and key.
+void ReadMocapConfig(YamlMap& m, MocapConfig* c);
 
 // One motion-capture frame as the vehicle receives it: the pose and its capture time.
 struct MocapFrame {

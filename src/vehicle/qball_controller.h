@@ -23,6 +23,8 @@
 
 namespace tacsim {
 
+class YamlMap;
+
 struct AxisPidGains {
   double kp = 0.0;               // [1/s^2] (position) or [1/s^2] (angle)
   double ki = 0.0;               // [1/s^3]
@@ -50,6 +52,10 @@ struct QballGains {
   double max_tilt_rad = 0.35;    // roll/pitch reference limit [rad] (~20 deg)
   double max_climb_accel_mps2 = 4.0;  // |z acceleration command| limit [m/s^2]
 };
+
+// Reads a scenario's `gains:` section (vehicle_defaults or one vehicle) over `g`: a key that is
+// absent keeps g's value. Errors name file, line and key (src/yaml/yaml_reader.h).
+void ReadQballGains(YamlMap& m, QballGains* g);
 
 struct ControllerOutput {
   std::array<double, 4> u{};     // motor commands [0, u_max]

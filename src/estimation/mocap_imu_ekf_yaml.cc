@@ -1,0 +1,18 @@
+// The reader of a scenario's `estimator:` section (declared in mocap_imu_ekf.h beside
+// EstimatorConfig).
+#include "src/estimation/mocap_imu_ekf.h"
+
+#include "src/yaml/yaml_reader.h"
+
+namespace tacsim {
+
+void ReadEstimatorConfig(YamlMap& m, EstimatorConfig* c) {
+  const std::string type = m.String("type", c->type == EstimatorConfig::Type::kEkf ? "ekf" : "lowpass",
+                                    {"ekf", "lowpass"});
+  c->type = type == "ekf" ? EstimatorConfig::Type::kEkf : EstimatorConfig::Type::kLowpass;
+  c->compensate_latency = m.Bool("compensate_latency", c->compensate_latency);
+  if (m.Has("latency_s")) c->latency_s = m.Number("latency_s", std::nullopt, Range::Closed(0, 1)); else m.Skip("latency_s");
+  m.Finish();
+}
+
+}  // namespace tacsim
