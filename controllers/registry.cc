@@ -12,7 +12,7 @@
 #include "controllers/hover/hover.h"
 #include "controllers/switching/switching.h"
 #include "controllers/waypoints/waypoints.h"
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim {
 

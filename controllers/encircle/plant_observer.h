@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim::encircle {
 

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim::encircle {
 

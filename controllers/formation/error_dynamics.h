@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/mpc/linear_model.h"
 
 namespace tacsim::formation {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "src/tactic/tactic.h"
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim::formation {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/safety_config.h"
+#include "src/safety/safety_config.h"
 #include "src/sensing/comms.h"
 #include "src/estimation/mocap_imu_ekf.h"
 #include "src/sensing/mocap.h"

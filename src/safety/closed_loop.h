@@ -1,5 +1,5 @@
 // A vehicle's own closed loop over the safety horizon: the identified setpoint->position model
-// X(s)/Xd(s) = b / (s^2 + a1 s + a0) per horizontal axis (src/io/plant_model.h, thesis eq.
+// X(s)/Xd(s) = b / (s^2 + a1 s + a0) per horizontal axis (src/vehicle/plant_model.h, thesis eq.
 // 3.13/3.14), discretized exactly (ZOH) at the prediction step. With the setpoint held, the
 // predicted position at sample k is affine in it:
 //   p(k) = p0 + free(k) + gain(k) (s - p0)
@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim {
 

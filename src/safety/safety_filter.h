@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/mpc/qp_solver.h"
 #include "src/safety/closed_loop.h"
 #include "src/safety/neighbour_table.h"
-#include "src/io/safety_config.h"
+#include "src/safety/safety_config.h"
 #include "src/vehicle/state.h"
 
 namespace tacsim {

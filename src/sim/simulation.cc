@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "src/common/seed.h"
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/aero_source.h"
 #include "src/vehicle/binding.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/sysid/arx.h"
 #include "src/sysid/lti.h"
 

@@ -1,13 +1,13 @@
-// Outputs of `tacsim sysid`: DIR/model.yaml (src/io/plant_model.h format, the file tactics load),
-// DIR/sysid.json (every figure) and a gnuplot PNG per axis of the measured vs the model response,
-// in the style of thesis figure 3.1.
+// Outputs of `tacsim sysid`: DIR/model.yaml (src/vehicle/plant_model.h format, the file tactics
+// load), DIR/sysid.json (every figure) and a gnuplot PNG per axis of the measured vs the model
+// response, in the style of thesis figure 3.1.
 #ifndef TACSIM_SRC_SYSID_REPORT_H_
 #define TACSIM_SRC_SYSID_REPORT_H_
 
 #include <string>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/sysid/experiment.h"
 #include "src/sysid/identify.h"
 

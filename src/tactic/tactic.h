@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/sensing/message.h"
 #include "src/tactic/report.h"
 #include "src/vehicle/state.h"

@@ -8,7 +8,7 @@
 #include "controllers/formation/leader_tracker.h"
 #include "controllers/formation/route.h"
 #include "controllers/team_keys.h"
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim::formation {
 namespace {

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim::testing {
 

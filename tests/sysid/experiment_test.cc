@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/sysid/report.h"
 
 namespace tacsim::sysid {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "controllers/registry.h"
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 #include "src/io/scenario.h"
 #include "src/sim/simulation.h"
 #include "src/sysid/sysid_run.h"

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "controllers/registry.h"
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 namespace tacsim::sysid {
 namespace {

@@ -1,8 +1,8 @@
 // The identified closed-loop setpoint->position model per horizontal axis:
 //   X(s)/Xd(s) = b / (s^2 + a1 s + a0)   (thesis eq. 3.13, 3.14; written by `tacsim sysid`).
 // Tactics load it from a model file so a re-identified model can be swapped in.
-#ifndef TACSIM_SRC_IO_PLANT_MODEL_H_
-#define TACSIM_SRC_IO_PLANT_MODEL_H_
+#ifndef TACSIM_SRC_VEHICLE_PLANT_MODEL_H_
+#define TACSIM_SRC_VEHICLE_PLANT_MODEL_H_
 
 #include <string>
 
@@ -31,4 +31,4 @@ bool SavePlantModel(const PlantModel& model, const std::string& path);
 
 }  // namespace tacsim
 
-#endif  // TACSIM_SRC_IO_PLANT_MODEL_H_
+#endif  // TACSIM_SRC_VEHICLE_PLANT_MODEL_H_

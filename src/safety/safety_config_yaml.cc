@@ -1,13 +1,10 @@
-#include "src/io/safety_config.h"
-
-#include <algorithm>
-#include <cmath>
+// The readers of the scenario's `safety:` section and of a vehicle's `safety: {enabled}`
+// (declared in safety_config.h beside SafetyConfig).
+#include "src/safety/safety_config.h"
 
 #include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
-
-int SafetyConfig::Steps() const { return std::max(1, static_cast<int>(std::lround(horizon_s / step_s))); }
 
 void ReadSafetyConfig(YamlMap& m, SafetyConfig* c) {
   c->enabled = m.Bool("enabled", c->enabled);

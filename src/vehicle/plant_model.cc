@@ -1,4 +1,4 @@
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 #include <cstdio>
 #include <fstream>

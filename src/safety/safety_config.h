@@ -1,7 +1,7 @@
 // Configuration of the inter-vehicle safety layer (scenario section `safety:`, per vehicle
 // `vehicles[i].safety:`); every key, default and reason is in src/safety/README.md.
-#ifndef TACSIM_SRC_IO_SAFETY_CONFIG_H_
-#define TACSIM_SRC_IO_SAFETY_CONFIG_H_
+#ifndef TACSIM_SRC_SAFETY_SAFETY_CONFIG_H_
+#define TACSIM_SRC_SAFETY_SAFETY_CONFIG_H_
 
 #include <string>
 
@@ -41,4 +41,4 @@ void ReadVehicleSafety(YamlMap& vehicle, bool* enabled);
 
 }  // namespace tacsim
 
-#endif  // TACSIM_SRC_IO_SAFETY_CONFIG_H_
+#endif  // TACSIM_SRC_SAFETY_SAFETY_CONFIG_H_
