@@ -1,6 +1,6 @@
 # Errors of a finished run graded on the ground truth of its log.csv (NAME.x_m, NAME.vx_mps, ...;
 # target.x_m), not on the vehicles' own estimates (the tactics' diagnostics). Definitions as the
-# runner's metrics (src/io/metrics.h): steady state t >= ss_start_s; radius error: worst vehicle,
+# runner's metrics (src/sim/metrics.h): steady state t >= ss_start_s; radius error: worst vehicle,
 # mean |r - R_D| / R_D over its encircling ticks, r the true distance to the target, R_D from its
 # r_ref_m column; separation: mean over ticks of the largest |gap - 2 pi / N| between the true
 # angles of the N encircling vehicles; formation: mean over the followers of the mean distance of
