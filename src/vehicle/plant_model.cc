@@ -1,10 +1,10 @@
-#include "src/io/plant_model.h"
+#include "src/vehicle/plant_model.h"
 
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 
 namespace tacsim {
 namespace {
