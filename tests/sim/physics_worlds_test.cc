@@ -18,7 +18,7 @@
 
 #include "controllers/registry.h"
 #include "src/io/scenario.h"
-#include "src/io/yaml_reader.h"
+#include "src/yaml/yaml_reader.h"
 #include "src/sim/log.h"
 #include "src/sim/simulation.h"
 
