@@ -42,7 +42,13 @@ SafetyFilter::SafetyFilter(const SafetyConfig& config, const PlantModel& plant, 
       self_(self_index),
       cos_tie_break_(std::cos(config.tie_break_rad)),
       sin_tie_break_(std::sin(config.tie_break_rad)),
-      qp_(Eigen::Vector3d(2.0, 2.0, 2.0 * kSlackWeight).asDiagonal().toDenseMatrix(), 64) {}
+      reach_k_(config.Steps() + 1),
+      qp_(Eigen::Vector3d(2.0, 2.0, 2.0 * kSlackWeight).asDiagonal().toDenseMatrix(), 64) {
+  for (size_t k = 0; k < reach_k_.size(); ++k) {
+    const double g = std::max(std::abs(predictor_.Gain(0, k)), std::abs(predictor_.Gain(1, k)));
+    reach_k_[k] = std::sqrt(2.0) * g * config_.max_deflection_m;
+  }
+}
 
 bool SafetyFilter::RightOfWay(int other, const PredictedTrajectory& p) const {
   if (!p.controlled || !p.yields) return true;
@@ -81,6 +87,20 @@ void SafetyFilter::AddHalfPlane(int k, const Eigen::Vector2d& n, const Eigen::Ve
   if (h > -(g.cwiseAbs().sum() * config_.max_deflection_m) - 1e-9) rows_.push_back({g, h});
 }
 
+// A row is left out when h <= -(|g|_1 D) - 1e-9 (AddHalfPlane). Unless the normal is the flipped
+// one (the sample on the far side: (p - q).d0 < 0, p = lin_k), n = Rot(tie_break) (p - q)/|p - q|,
+// so n.(q - p) = -cos(tie_break) |p - q| and h <= r - cos(tie_break) |p - q| + |p - nominal_k|,
+// while |g|_1 <= sqrt(2) max(|G_0k|, |G_1k|). A row whose bound lies a margin below the threshold
+// is left out by the exact test too (the margin, 1e-6 m, is far above the rounding of both), so
+// the rows, and the filter's result, are the same bit for bit; only the normal is not computed.
+bool SafetyFilter::SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r) const {
+  constexpr double kMargin = 1e-6;
+  const Eigen::Vector2d pq = lin_[k] - q;
+  const double dist = pq.norm();
+  if (!(dist > 1e-6) || !(pq.dot(d0) > kMargin * dist)) return false;  // coincident or maybe flipped
+  return r - cos_tie_break_ * dist + lin_shift_[k] + kMargin < -reach_k_[k] - 1e-9;
+}
+
 void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
                              const StaticObstacles& obstacles, const std::vector<std::string>& names,
                              SafetyResult* res) {
@@ -97,9 +117,12 @@ void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
       }
     }
   };
-  // How far this vehicle's own linearization trajectory strays from where it is now.
+  // How far this vehicle's own linearization trajectory strays from where it is now, and from
+  // the nominal at each sample.
   double reach = 0.0;
   for (const auto& q : lin_) reach = std::max(reach, (q - self_xy).norm());
+  lin_shift_.resize(lin_.size());
+  for (size_t k = 0; k < lin_.size(); ++k) lin_shift_[k] = (lin_[k] - nominal_[k]).norm();
   const double r_max = config_.radius_m + config_.max_stale_margin_m;
   // Neighbours: candidates from the grid, a bounding-circle test, then the exact test over the
   // horizon.
@@ -116,6 +139,7 @@ void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     const Eigen::Vector2d d0 = Direction(self_xy, p->At(t_s).head<2>(), self_ > j);
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector2d q = p->At(t_s + k * h_s).head<2>();
+      if (SurelyLeftOut(k, q, d0, r)) continue;
       AddHalfPlane(k, SeparatingNormal(lin_[k], q, d0, self_ > j), q, r);
     }
     note(first, j < static_cast<int>(names.size()) ? names[j] : "vehicle " + std::to_string(j), j);

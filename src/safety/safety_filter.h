@@ -87,6 +87,9 @@ class SafetyFilter {
   Eigen::Vector2d SeparatingNormal(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
                                    const Eigen::Vector2d& d0, bool flip) const;
   void AddHalfPlane(int k, const Eigen::Vector2d& n, const Eigen::Vector2d& q, double r);
+  // Whether AddHalfPlane(k, SeparatingNormal(lin_[k], q, d0, .), q, r) is sure to leave the row
+  // out, known without the normal (BuildRows' shortcut for far samples; see the definition).
+  bool SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r) const;
 
   // Rows of all constraints linearized around lin_; sets res->cause, cause_violation_m, rows.
   void BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
@@ -97,6 +100,8 @@ class SafetyFilter {
   ClosedLoopPredictor predictor_;
   int self_;
   double cos_tie_break_, sin_tie_break_;  // of config_.tie_break_rad
+  std::vector<double> reach_k_;           // sqrt(2) max(|G_0k|, |G_1k|) max_deflection_m
+  std::vector<double> lin_shift_;         // |lin_k - nominal_k| of the current pass
   mpc::QpSolver qp_;
   std::vector<Eigen::Vector2d> nominal_;  // own nominal prediction, samples 0..K
   std::vector<Eigen::Vector2d> lin_;      // where the half-planes are chosen (nominal, then deflected)

@@ -3,7 +3,13 @@
 namespace tacsim {
 
 CommsChannel::CommsChannel(const CommsConfig& config, int num_vehicles, uint64_t seed)
-    : config_(config), rng_(seed), queues_(num_vehicles) {}
+    : config_(config), rng_(seed), queues_(num_vehicles), delivered_(num_vehicles, 0) {}
+
+CommsStats CommsChannel::stats() const {
+  CommsStats s = stats_;
+  for (long d : delivered_) s.delivered += d;
+  return s;
+}
 
 void CommsChannel::Broadcast(const Message& m, double t_s,
                              const std::vector<Eigen::Vector3d>& positions,
@@ -31,7 +37,7 @@ std::vector<Message> CommsChannel::Collect(int receiver, double t_s) {
   for (auto& f : q) {
     if (f.deliver_s <= t_s + 1e-9) {
       out.push_back(std::move(f.msg));
-      ++stats_.delivered;
+      ++delivered_[receiver];
     } else {
       keep.push_back(std::move(f));
     }

@@ -36,9 +36,10 @@ class CommsChannel {
   // Broadcast from `sender` at time t_s; positions are every vehicle's true position (range check).
   void Broadcast(const Message& m, double t_s, const std::vector<Eigen::Vector3d>& positions,
                  const std::vector<bool>& alive);
-  // Messages for `receiver` whose delivery time is <= t_s (removed from the queue).
+  // Messages for `receiver` whose delivery time is <= t_s (removed from the queue). It touches
+  // only that receiver's queue and count: different receivers may collect on different threads.
   std::vector<Message> Collect(int receiver, double t_s);
-  const CommsStats& stats() const { return stats_; }
+  CommsStats stats() const;
 
  private:
   struct InFlight {
@@ -49,7 +50,8 @@ class CommsChannel {
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::vector<std::vector<InFlight>> queues_;
-  CommsStats stats_;
+  std::vector<long> delivered_;  // per receiver
+  CommsStats stats_;             // all but delivered
 };
 
 }  // namespace tacsim

@@ -757,8 +757,12 @@ void Simulation::CheckCageOverlaps() {
         continue;
       }
       const mjtNum rb = mb->geom_type[gb] == mjGEOM_SPHERE ? mb->geom_size[3 * gb] : mb->geom_rbound[gb];
-      const mjtNum margin = std::max(ma->geom_margin[ga], mb->geom_margin[gb]);
-      if (mju_dist3(pa, vb.world_data->geom_xpos + 3 * gb) > margin + ra + rb) continue;
+      const mjtNum reach = std::max(ma->geom_margin[ga], mb->geom_margin[gb]) + ra + rb;
+      const mjtNum* pb = vb.world_data->geom_xpos + 3 * gb;
+      // Far apart beyond doubt without the square root (most pairs); else MuJoCo's own test.
+      const mjtNum dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
+      if (dx * dx + dy * dy + dz * dz > 1.000001 * reach * reach) continue;
+      if (mju_dist3(pa, pb) > reach) continue;
       Crash(a, "collision with " + vb.name);
       Crash(b, "collision with " + va.name);
     }

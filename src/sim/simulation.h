@@ -142,7 +142,7 @@ class Simulation {
   bool has_target() const { return scenario_.target.motion != TargetConfig::Motion::kNone; }
   const MetricsAccumulator& metrics() const { return *metrics_; }
   MetricsAccumulator& mutable_metrics() { return *metrics_; }
-  const CommsStats& comms_stats() const { return comms_->stats(); }
+  CommsStats comms_stats() const { return comms_->stats(); }
   double tactic_start_s() const { return scenario_.takeoff_s; }
   std::vector<LogColumn> LogColumns() const;
   // Threads running the per-vehicle work (the scenario's `threads`; 0 there: the number of cores).
@@ -245,6 +245,7 @@ class Simulation {
   std::vector<bool> flying_;                      // TacticTick scratch: alive and not crashed
   std::vector<Observation> observations_;         // TacticTick scratch (parallel path)
   std::vector<Command> commands_;
+  std::vector<PredictedTrajectory> predictions_;  // SafetyTick scratch: what each broadcasts
 };
 
 }  // namespace tacsim

@@ -121,13 +121,13 @@ void Simulation::SafetyTick() {
       for (auto& v : vehicles_) v.known->Forget(j);
     }
   }
-  for (int i = 0; i < n; ++i) {
-    VehicleRuntime& v = vehicles_[i];
-    if (safety_gone_[i]) continue;
+  // Each vehicle's inbox into its own table (on the pool: it touches only that vehicle's).
+  ForEachVehicle([this, t](int i) {
+    if (safety_gone_[i]) return;
     for (const Message& m : safety_comms_->Collect(i, t)) {
-      if (!safety_gone_[m.sender]) v.known->Offer(m.sender, m.prediction);
+      if (!safety_gone_[m.sender]) vehicles_[i].known->Offer(m.sender, m.prediction);
     }
-  }
+  }, parallel_team_);
   if (step_ % steps_per_broadcast_ != 0) return;
   std::vector<Eigen::Vector3d> positions;
   std::vector<bool> alive;
@@ -136,6 +136,21 @@ void Simulation::SafetyTick() {
     alive.push_back(v.alive && !v.crashed);
   }
   const SafetyConfig& c = scenario_.safety;
+  // The predictions on the pool (each reads only its vehicle), the broadcasts in vehicle order
+  // (the radio's loss stream is drawn in that order).
+  predictions_.resize(n);
+  ForEachVehicle([this, t, &c](int i) {
+    const VehicleRuntime& v = vehicles_[i];
+    if (safety_gone_[i]) return;
+    const bool failed = v.motor_failed[0] || v.motor_failed[1] || v.motor_failed[2] || v.motor_failed[3];
+    if (failed) {
+      predictions_[i] = BallisticPrediction(t, v.estimate.position_m, v.estimate.velocity_mps, c.step_s,
+                                            c.Steps(), v.params.gravity_mps2);
+    } else {
+      predictions_[i] = OwnPrediction(i, t);
+      predictions_[i].yields = scenario_.vehicles[i].safety_enabled;
+    }
+  }, parallel_team_);
   for (int i = 0; i < n; ++i) {
     VehicleRuntime& v = vehicles_[i];
     if (safety_gone_[i]) continue;
@@ -146,17 +161,10 @@ void Simulation::SafetyTick() {
     m.velocity_mps = v.estimate.velocity_mps;
     m.setpoint_m = v.flown_setpoint.position_m;
     m.mode = v.mode;
-    const bool failed = v.motor_failed[0] || v.motor_failed[1] || v.motor_failed[2] || v.motor_failed[3];
-    if (failed) {
-      m.prediction = BallisticPrediction(t, v.estimate.position_m, v.estimate.velocity_mps, c.step_s,
-                                         c.Steps(), v.params.gravity_mps2);
-    } else {
-      m.prediction = OwnPrediction(i, t);
-      m.prediction.yields = scenario_.vehicles[i].safety_enabled;
-    }
+    m.prediction = std::move(predictions_[i]);
     safety_comms_->Broadcast(m, t, positions, alive);
   }
-  const CommsStats& s = safety_comms_->stats();
+  const CommsStats s = safety_comms_->stats();
   metrics_->AddExtra("safety_packets_sent", static_cast<double>(s.sent));
   metrics_->AddExtra("safety_packets_lost", static_cast<double>(s.lost));
 }
