@@ -39,10 +39,6 @@ uint64_t SplitMix64(uint64_t x) {
 
 // Cell key ordered by (cx, cy), so that a row of cells cy0..cy1 is one contiguous key range
 // (cell indices are clipped to +-2^30: cells are >= 5 cm, so that is beyond 5e7 m).
-int64_t CellKey(int64_t cx, int64_t cy) {
-  constexpr int64_t kMax = int64_t{1} << 30;
-  return (std::clamp(cx, -kMax, kMax) << 32) + (std::clamp(cy, -kMax, kMax) + kMax);
-}
 
 // x^n for the inflow weight: by squaring when n is a small integer (the default 14), else pow.
 double PowN(double x, double n) {
@@ -421,63 +417,80 @@ void AeroModel::UpdateGusts(double dt_s, const std::vector<VehicleAeroState>& ve
   }
 }
 
-void AeroModel::AccumulateWakes(const std::vector<VehicleAeroState>& vehicles) {
+void AeroModel::AccumulateWakes(const std::vector<VehicleAeroState>& vehicles, const ParallelFor& parallel) {
   const size_t n = vehicles.size();
   std::array<Eigen::Vector3d, kPoints> zero;
   zero.fill(Eigen::Vector3d::Zero());
   wake_q_.assign(n, zero);
   if (n == 0 || !cfg_.wake.enabled) return;
+  // The O(n) passes serially; the O(n^2) sum on `parallel` (one hand-over per step).
+  auto for_each = [n](const std::function<void(int)>& f) {
+    for (size_t i = 0; i < n; ++i) f(static_cast<int>(i));
+  };
 
-  // Grid of active vehicles by the horizontal cell of their COM, and their extents.
+  // Each vehicle's wake sources, extent and horizontal cell (clamped to +-2^30 cells).
+  static constexpr int64_t kMaxCell = int64_t{1} << 30;
   extent_m_.assign(n, 0.0);
   sources_.resize(n);
-  grid_.clear();
+  cell_.resize(n);
+  in_grid_.assign(n, 0);
+  reach_cells_.resize(n);
   const double cell = cfg_.grid_cell_m;
   auto cell_of = [cell](double x) {
-    return static_cast<int64_t>(std::clamp(std::floor(x / cell), -1e12, 1e12));
+    const int64_t c = static_cast<int64_t>(std::clamp(std::floor(x / cell), -1e12, 1e12));
+    return std::clamp(c, -kMaxCell, kMaxCell);
   };
-  for (size_t i = 0; i < n; ++i) {
+  for_each([&](int i) {
     const VehicleAeroState& v = vehicles[i];
     PrepareVehicleWake(v, cfg_.air_density_kg_m3, cfg_.rotor_radius_m, &sources_[i]);
-    if (!v.active || !Finite(v.com_m)) continue;
+    if (!v.active || !Finite(v.com_m)) return;
     for (const RotorState& r : v.rotors) {
       if (Finite(r.position_m)) extent_m_[i] = std::max(extent_m_[i], (r.position_m - v.com_m).norm());
     }
-    grid_.emplace_back(CellKey(cell_of(v.com_m.x()), cell_of(v.com_m.y())), static_cast<int>(i));
-  }
-  std::sort(grid_.begin(), grid_.end());
+    cell_[i] = {cell_of(v.com_m.x()), cell_of(v.com_m.y())};
+    in_grid_[i] = 1;
+  });
   const double max_extent = *std::max_element(extent_m_.begin(), extent_m_.end());
   const double sample_max = std::max(cfg_.rotor_radius_m, cfg_.body_sample_radius_m);
-
-  for (size_t j = 0; j < n; ++j) {
+  // The cells each source's wakes may reach: its wakes' horizontal reach from its rotor centre,
+  // plus the largest target extent.
+  for_each([&](int j) {
     const VehicleWake& src = sources_[j];
-    if (src.rotors == 0) continue;
+    if (src.rotors == 0) {
+      reach_cells_[j] = {1, 0, 1, 0};  // empty
+      return;
+    }
     double max_tilt_xy = 0.0;
     for (int k = 0; k < src.rotors; ++k) max_tilt_xy = std::max(max_tilt_xy, src.down[k].head<2>().norm());
     max_tilt_xy = std::max(max_tilt_xy, src.axis_down.head<2>().norm());
-    // Horizontal reach of this vehicle's wakes from its rotor centre, plus the largest target
-    // extent.
     const double reach = wake_.HorizontalReach(src, max_tilt_xy, sample_max) + max_extent;
-    const int64_t cx0 = cell_of(src.centre.x() - reach), cx1 = cell_of(src.centre.x() + reach);
-    const int64_t cy0 = cell_of(src.centre.y() - reach), cy1 = cell_of(src.centre.y() + reach);
-    for (int64_t cx = cx0; cx <= cx1; ++cx) {
-      // The row's cells cy0..cy1 are one contiguous range of the sorted grid.
-      const int64_t key_end = CellKey(cx, cy1);
-      auto it = std::lower_bound(grid_.begin(), grid_.end(), std::make_pair(CellKey(cx, cy0), -1));
-      for (; it != grid_.end() && it->first <= key_end; ++it) {
-        const size_t i = static_cast<size_t>(it->second);
-        if (i == j) continue;  // a vehicle's own wake does not act on itself
-        const VehicleAeroState& tgt = vehicles[i];
-        // Cull with the target's bounding sphere around its COM: which jets may reach it.
-        const unsigned mask = wake_.ReachMask(src, tgt.com_m, extent_m_[i], sample_max);
-        if (mask == 0) continue;
-        for (int p = 0; p < kPoints; ++p) {
-          const bool body = (p == 4);
-          wake_q_[i][p] += wake_.Momentum(src, body ? tgt.com_m : tgt.rotors[p].position_m,
-                                          body ? cfg_.body_sample_radius_m : cfg_.rotor_radius_m, mask);
-        }
+    reach_cells_[j] = {cell_of(src.centre.x() - reach), cell_of(src.centre.x() + reach),
+                       cell_of(src.centre.y() - reach), cell_of(src.centre.y() + reach)};
+  });
+  // Each target sums the wakes of the sources whose cells reach it, in source order.
+  const std::function<void(int)> sum = [&](int i) {
+    if (!in_grid_[i]) return;
+    const VehicleAeroState& tgt = vehicles[i];
+    const auto [cx, cy] = cell_[i];
+    for (size_t j = 0; j < n; ++j) {
+      if (j == static_cast<size_t>(i)) continue;  // a vehicle's own wake does not act on itself
+      const auto& b = reach_cells_[j];
+      if (cx < b[0] || cx > b[1] || cy < b[2] || cy > b[3]) continue;
+      const VehicleWake& src = sources_[j];
+      // Cull with the target's bounding sphere around its COM: which jets may reach it.
+      const unsigned mask = wake_.ReachMask(src, tgt.com_m, extent_m_[i], sample_max);
+      if (mask == 0) continue;
+      for (int p = 0; p < kPoints; ++p) {
+        const bool body = (p == 4);
+        wake_q_[i][p] += wake_.Momentum(src, body ? tgt.com_m : tgt.rotors[p].position_m,
+                                        body ? cfg_.body_sample_radius_m : cfg_.rotor_radius_m, mask);
       }
     }
+  };
+  if (parallel) {
+    parallel(static_cast<int>(n), sum);
+  } else {
+    for_each(sum);
   }
 }
 
@@ -536,18 +549,19 @@ Wrench AeroModel::VehicleWrench(size_t i, const VehicleAeroState& v) const {
 }
 
 void AeroModel::Compute(double dt_s, const std::vector<VehicleAeroState>& vehicles,
-                        std::vector<Wrench>* out) {
+                        std::vector<Wrench>* out, const ParallelFor& parallel) {
   out->assign(vehicles.size(), Wrench{});
   if (!cfg_.enabled) return;
   UpdateGusts(dt_s, vehicles);
-  AccumulateWakes(vehicles);
-  for (size_t i = 0; i < vehicles.size(); ++i) {
+  AccumulateWakes(vehicles, parallel);
+  auto wrench = [&](int i) {
     const VehicleAeroState& v = vehicles[i];
-    if (!v.active) continue;
+    if (!v.active) return;
     Wrench w = VehicleWrench(i, v);
     if (!Finite(w.force_N) || !Finite(w.torque_Nm)) w = Wrench{};
     (*out)[i] = w;
-  }
+  };
+  for (size_t i = 0; i < vehicles.size(); ++i) wrench(static_cast<int>(i));
 }
 
 }  // namespace tacsim::aero

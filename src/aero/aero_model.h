@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <random>
 #include <utility>
@@ -248,9 +249,13 @@ class AeroModel {
   // One physics step: advances the turbulence by dt_s [s] (no advance if dt_s <= 0) and writes
   // one wrench per vehicle (same order as `vehicles`) to *out. Never throws, never emits NaN
   // (non-finite inputs yield a zero wrench for that vehicle). The vehicle index identifies the
-  // vehicle's gust process, so keep the order fixed during a run.
+  // vehicle's gust process, so keep the order fixed during a run. `parallel`, if given, runs
+  // f(i) for every i in [0, n) (on threads; f(i) writes only vehicle i's data); it runs the
+  // wake sums, one per receiving vehicle over its sources in index order, so the result is the
+  // same bit for bit with or without it.
+  using ParallelFor = std::function<void(int n, const std::function<void(int)>& f)>;
   void Compute(double dt_s, const std::vector<VehicleAeroState>& vehicles,
-               std::vector<Wrench>* out);
+               std::vector<Wrench>* out, const ParallelFor& parallel = nullptr);
 
   // Current stationary gust standard deviation [m/s] (per axis) after the last Compute().
   double gust_sigma_mps() const { return gust_sigma_mps_; }
@@ -261,7 +266,7 @@ class AeroModel {
  private:
   static constexpr int kPoints = 5;  // per vehicle: 4 rotors, then the body (COM)
   void UpdateGusts(double dt_s, const std::vector<VehicleAeroState>& vehicles);
-  void AccumulateWakes(const std::vector<VehicleAeroState>& vehicles);
+  void AccumulateWakes(const std::vector<VehicleAeroState>& vehicles, const ParallelFor& parallel);
   Wrench VehicleWrench(size_t i, const VehicleAeroState& v) const;
 
   AeroConfig cfg_;
@@ -274,7 +279,11 @@ class AeroModel {
   // Per vehicle and point: sum over wake sources of u^2 * direction [m^2/s^2]; the local wake
   // velocity is q / sqrt(|q|) (momentum fluxes of overlapping jets add).
   std::vector<std::array<Eigen::Vector3d, kPoints>> wake_q_;
-  std::vector<std::pair<int64_t, int>> grid_;  // (cell key, vehicle index), sorted
+  // Per vehicle: its horizontal cell (in_grid_ 0 when it is not a target), and the cells its
+  // wakes may reach (x0, x1, y0, y1; empty when it is no source).
+  std::vector<std::array<int64_t, 2>> cell_;
+  std::vector<char> in_grid_;
+  std::vector<std::array<int64_t, 4>> reach_cells_;
   std::vector<double> extent_m_;               // per vehicle: max |sample point - COM| [m]
   std::vector<VehicleWake> sources_;           // per vehicle, this step
 };

@@ -32,7 +32,7 @@ void AeroWrenchSource::Apply(double /*t_s*/, double dt_s, const std::vector<Vehi
       s.rotors[r].thrust_N = d->actuator_force[ids.actuator_ids[r]];
     }
   }
-  model_.Compute(dt_s, states_, &wrenches_);
+  model_.Compute(dt_s, states_, &wrenches_, parallel_);
   for (size_t i = 0; i < vehicles.size(); ++i) {
     (*force_n)[i] += wrenches_[i].force_N;
     (*torque_nm)[i] += wrenches_[i].torque_Nm;

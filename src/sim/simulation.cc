@@ -153,9 +153,10 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   metrics_ = std::make_unique<MetricsAccumulator>(names, ss, scenario_.rates.tactic_period_s);
   force_.assign(n, Eigen::Vector3d::Zero());
   torque_.assign(n, Eigen::Vector3d::Zero());
-  wrench_source_ = MakeAeroWrenchSource(scenario_);  // nullptr without an `aero:` section
   SafetyBuild();
   pool_ = std::make_unique<ThreadPool>(scenario_.threads);
+  parallel_team_ = n >= kParallelTeamMin;
+  SetWrenchSource(MakeAeroWrenchSource(scenario_));  // nullptr without an `aero:` section
   deferred_.resize(2 * n);  // per vehicle; a second set for the per-vehicle worlds' pass (Step)
   cage_owner_.assign(model_->ngeom, -1);
   for (int i = 0; i < n; ++i) {
@@ -163,7 +164,6 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   }
   // acos is decreasing: up.z above cos(crash tilt) by a margin means a tilt below it.
   cos_crash_tilt_ = std::cos(scenario_.crash_tilt_rad) + 1e-6;
-  parallel_team_ = n >= kParallelTeamMin;
   BuildWorlds();
 
   for (World& w : worlds_) mj_forward(w.m, w.d);
@@ -349,6 +349,17 @@ void Simulation::SyncView() const {
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::SetWrenchSource(std::unique_ptr<WrenchSource> src) {
+  wrench_source_ = std::move(src);
+  if (!wrench_source_) return;
+  if (parallel_team_ && pool_->size() > 1) {
+    ThreadPool* pool = pool_.get();
+    wrench_source_->SetParallel([pool](int n, const std::function<void(int)>& f) { pool->ForEach(n, f); });
+  } else {
+    wrench_source_->SetParallel(nullptr);
+  }
+}
 
 Eigen::Vector3d Simulation::target_position() const {
   return has_target() ? scenario_.target.PositionAt(time_s()) : Eigen::Vector3d::Zero();

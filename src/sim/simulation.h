@@ -82,6 +82,13 @@ class WrenchSource {
   // physics state is in its world_data, indexed by its world_ids.
   virtual void Apply(double t_s, double dt_s, const std::vector<VehicleRuntime>& vehicles,
                      std::vector<Eigen::Vector3d>* force_n, std::vector<Eigen::Vector3d>* torque_nm) = 0;
+  // The runner's way to run f(i) for i in [0, n) on its thread pool (unset: serially). A source
+  // may use it for per-vehicle work that writes only vehicle i's results.
+  using ParallelFor = std::function<void(int n, const std::function<void(int)>& f)>;
+  void SetParallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
+
+ protected:
+  ParallelFor parallel_;
 };
 
 class Simulation;
@@ -106,7 +113,7 @@ class Simulation {
 
   void AddLogSink(LogSink* sink) { sinks_.push_back(sink); }
   void AddObserver(StepObserver obs) { observers_.push_back(std::move(obs)); }
-  void SetWrenchSource(std::unique_ptr<WrenchSource> src) { wrench_source_ = std::move(src); }
+  void SetWrenchSource(std::unique_ptr<WrenchSource> src);
   // Receives every event (mode switches, packets, crashes, faults) as it happens.
   void SetEventSink(std::function<void(const EventRecord&)> sink) { event_sink_ = std::move(sink); }
   // Progress callback, called about once per simulated second.
