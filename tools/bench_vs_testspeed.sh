@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Our runner's overhead over bare MuJoCo stepping, on the same composed N-vehicle model.
+# Our runner's overhead over bare MuJoCo stepping the composed scene of the same N vehicles
+# (tacsim steps them in per-vehicle worlds unless `-- --set physics_worlds=shared`).
 #   tools/bench_vs_testspeed.sh [SECONDS=20] [BUILD=build] [N=3] [RUNS=3] [-- tacsim run args...]
 # Fair comparison: both keep the vehicles airborne, without ground contacts.
 #  - tacsim: N hovering Qball-X4 on a grid 1.2 m apart starting at the cruise altitude (take-off
