@@ -751,32 +751,38 @@ void Simulation::CheckContacts() {
 // (MuJoCo 2.2.2 mj_collideGeoms and the sphere-sphere test of engine_collision_primitive.c). A
 // cage that is not a sphere counts as its bounding sphere (geom_rbound).
 void Simulation::CheckCageOverlaps() {
-  const int n = static_cast<int>(vehicles_.size());
-  for (int a = 0; a < n; ++a) {
-    const VehicleRuntime& va = vehicles_[a];
-    const int ga = va.world_ids.cage_geom;
-    if (ga < 0) continue;
-    const mjModel* ma = va.world_model;
-    const mjtNum* pa = va.world_data->geom_xpos + 3 * ga;
-    const mjtNum ra = ma->geom_type[ga] == mjGEOM_SPHERE ? ma->geom_size[3 * ga] : ma->geom_rbound[ga];
-    for (int b = a + 1; b < n; ++b) {
-      const VehicleRuntime& vb = vehicles_[b];
-      const int gb = vb.world_ids.cage_geom;
-      if (gb < 0) continue;
-      const mjModel* mb = vb.world_model;
-      if (!(ma->geom_contype[ga] & mb->geom_conaffinity[gb]) && !(mb->geom_contype[gb] & ma->geom_conaffinity[ga])) {
-        continue;
-      }
-      const mjtNum rb = mb->geom_type[gb] == mjGEOM_SPHERE ? mb->geom_size[3 * gb] : mb->geom_rbound[gb];
-      const mjtNum reach = std::max(ma->geom_margin[ga], mb->geom_margin[gb]) + ra + rb;
-      const mjtNum* pb = vb.world_data->geom_xpos + 3 * gb;
-      // Far apart beyond doubt without the square root (most pairs); else MuJoCo's own test.
-      const mjtNum dx = pa[0] - pb[0], dy = pa[1] - pb[1], dz = pa[2] - pb[2];
+  // The cages, and a sweep along x: two cages may touch only if their x intervals, widened by
+  // radius plus margin, overlap. The candidates then take MuJoCo's test in pair order.
+  cages_.clear();
+  for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
+    const VehicleRuntime& v = vehicles_[i];
+    const int g = v.world_ids.cage_geom;
+    if (g < 0) continue;
+    const mjModel* m = v.world_model;
+    const mjtNum* p = v.world_data->geom_xpos + 3 * g;
+    const mjtNum r = m->geom_type[g] == mjGEOM_SPHERE ? m->geom_size[3 * g] : m->geom_rbound[g];
+    const mjtNum half = (r + m->geom_margin[g]) * (1.0 + 1e-9) + 1e-12;
+    cages_.push_back({p, r, m->geom_margin[g], p[0] - half, p[0] + half, m->geom_contype[g], m->geom_conaffinity[g], i});
+  }
+  std::sort(cages_.begin(), cages_.end(), [](const Cage& a, const Cage& b) { return a.lo < b.lo || (a.lo == b.lo && a.vehicle < b.vehicle); });
+  cage_pairs_.clear();
+  for (size_t s = 0; s < cages_.size(); ++s) {
+    const Cage& a = cages_[s];
+    for (size_t t = s + 1; t < cages_.size() && cages_[t].lo <= a.hi; ++t) {
+      const Cage& b = cages_[t];
+      if (!(a.contype & b.conaffinity) && !(b.contype & a.conaffinity)) continue;
+      const mjtNum reach = std::max(a.margin, b.margin) + a.r + b.r;
+      // Far apart beyond doubt without the square root; else MuJoCo's own test.
+      const mjtNum dx = a.pos[0] - b.pos[0], dy = a.pos[1] - b.pos[1], dz = a.pos[2] - b.pos[2];
       if (dx * dx + dy * dy + dz * dz > 1.000001 * reach * reach) continue;
-      if (mju_dist3(pa, pb) > reach) continue;
-      Crash(a, "collision with " + vb.name);
-      Crash(b, "collision with " + va.name);
+      if (mju_dist3(a.pos, b.pos) > reach) continue;
+      cage_pairs_.emplace_back(std::min(a.vehicle, b.vehicle), std::max(a.vehicle, b.vehicle));
     }
+  }
+  std::sort(cage_pairs_.begin(), cage_pairs_.end());
+  for (const auto& [a, b] : cage_pairs_) {
+    Crash(a, "collision with " + vehicles_[b].name);
+    Crash(b, "collision with " + vehicles_[a].name);
   }
 }
 

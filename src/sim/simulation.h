@@ -253,6 +253,13 @@ class Simulation {
   std::vector<Observation> observations_;         // TacticTick scratch (parallel path)
   std::vector<Command> commands_;
   std::vector<PredictedTrajectory> predictions_;  // SafetyTick scratch: what each broadcasts
+  struct Cage {                                   // CheckCageOverlaps scratch
+    const mjtNum* pos;
+    mjtNum r, margin, lo, hi;                     // radius, margin, x interval
+    int contype, conaffinity, vehicle;
+  };
+  std::vector<Cage> cages_;
+  std::vector<std::pair<int, int>> cage_pairs_;
 };
 
 }  // namespace tacsim
