@@ -111,6 +111,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     std::copy(std::begin(bind.site_ids), std::end(bind.site_ids), v.site_ids);
     v.cage_geom = bind.cage_geom;
     v.params = bind.params;
+    v.world_ids = bind;  // per-vehicle worlds rebind in BuildWorlds
     v.controller = std::make_unique<QballController>(v.params, cfg.gains);
     v.mocap = std::make_unique<VehicleSensing>(cfg.mocap, cfg.imu, cfg.estimator, v.params.gravity_mps2,
                                                DeriveSeed(scenario_.seed, kMocapSeeds, i),
@@ -215,14 +216,7 @@ void Simulation::BuildWorlds() {
       w.members.push_back(i);
       VehicleRuntime& v = vehicles_[i];
       v.world_model = w.m;
-      v.world_data = w.d;
-      v.world_ids.body_id = v.body_id;
-      v.world_ids.qpos_adr = v.qpos_adr;
-      v.world_ids.qvel_adr = v.qvel_adr;
-      std::copy(std::begin(v.actuator_ids), std::end(v.actuator_ids), v.world_ids.actuator_ids);
-      std::copy(std::begin(v.site_ids), std::end(v.site_ids), v.world_ids.site_ids);
-      v.world_ids.cage_geom = v.cage_geom;
-      v.world_ids.params = v.params;
+      v.world_data = w.d;  // world_ids: the composed scene's binding (Build)
     }
     return;
   }
