@@ -39,7 +39,9 @@ function(tacsim_finish_modules)
   target_include_directories(tacsim_common PUBLIC "${PROJECT_SOURCE_DIR}")
   target_compile_definitions(tacsim_common PUBLIC TACSIM_SOURCE_DIR="${TACSIM_SOURCE_DIR}")
   target_link_libraries(tacsim_common PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp spdlog::spdlog
-                        PkgConfig::TINYXML2 PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+                        PkgConfig::TINYXML2 ${CMAKE_DL_LIBS})
+  # OSMesa: its header only; src/render/gl_context.cc opens the library when a frame is drawn.
+  target_include_directories(tacsim_common PUBLIC ${OSMESA_INCLUDE_DIRS})
   file(GLOB_RECURSE files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.h" "${PROJECT_SOURCE_DIR}/src/*.cc")
   set(stamp "${PROJECT_BINARY_DIR}/layering.stamp")
   add_custom_command(
