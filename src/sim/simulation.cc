@@ -168,6 +168,12 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   BuildWorlds();
 
   for (World& w : worlds_) mj_forward(w.m, w.d);
+  if (!shared_world()) {
+    for (int i = 0; i < n; ++i) {
+      const VehicleBinding& ids = vehicles_[i].world_ids;
+      worlds_[i].gate.emplace(worlds_[i].m, worlds_[i].d, ids.body_id, ids.qpos_adr, ids.qvel_adr);
+    }
+  }
   for (auto& v : vehicles_) {
     ReadTruth(v);
     v.mocap->Observe(0.0, v.truth);  // step 0's sample (later ones: AfterPhysics)
@@ -621,6 +627,7 @@ void Simulation::SaveStepState(World& w) {
 }
 
 void Simulation::StepWorld(World& w) {
+  if (w.gate) w.gate->Apply(w.m, w.d);
   SaveStepState(w);
   mj_step(w.m, w.d);
   // Each redo takes at least one more vehicle out (or all of them).

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "src/sensing/comms.h"
 #include "src/estimation/vehicle_sensing.h"
 #include "src/sim/compose.h"
+#include "src/sim/contact_gate.h"
 #include "src/sim/log.h"
 #include "src/sim/thread_pool.h"
 #include "src/vehicle/binding.h"
@@ -181,6 +183,8 @@ class Simulation {
     std::vector<mjtNum> saved_qpos, saved_qvel, saved_act, saved_warmstart, saved_ctrl, saved_xfrc,
         saved_qfrc, saved_mocap_pos, saved_mocap_quat;
     mjtNum saved_time = 0.0;
+    // A vehicle's own world: contacts off for a step that cannot have one (src/sim/contact_gate.h).
+    std::optional<ContactGate> gate;
   };
   void BuildWorlds();
   void StepWorld(World& w);  // save, mj_step, recover (below)
