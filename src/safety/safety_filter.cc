@@ -14,6 +14,8 @@ constexpr double kSlackWeight = 1e3;
 constexpr double kSlackLinear = 1e4;
 // QP passes (the first around the nominal prediction, then around the previous solution).
 constexpr int kPasses = 2;
+// Margin of the shortcut tests (SurelyLeftOut, SurelyClear) over the rounding of the exact ones [m].
+constexpr double kSureMarginM = 1e-6;
 
 Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double a) {
   return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
@@ -93,17 +95,30 @@ void SafetyFilter::AddHalfPlane(int k, const Eigen::Vector2d& n, const Eigen::Ve
 // while |g|_1 <= sqrt(2) max(|G_0k|, |G_1k|). A row whose bound lies a margin below the threshold
 // is left out by the exact test too (the margin, 1e-6 m, is far above the rounding of both), so
 // the rows, and the filter's result, are the same bit for bit; only the normal is not computed.
-bool SafetyFilter::SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r) const {
-  constexpr double kMargin = 1e-6;
+//
+// A scan (violations only) asks less: that h <= 1e-12, so the bound has to lie a margin below 0.
+bool SafetyFilter::SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r, bool scan) const {
   const Eigen::Vector2d pq = lin_[k] - q;
   const double dist = pq.norm();
-  if (!(dist > 1e-6) || !(pq.dot(d0) > kMargin * dist)) return false;  // coincident or maybe flipped
-  return r - cos_tie_break_ * dist + lin_shift_[k] + kMargin < -reach_k_[k] - 1e-9;
+  if (!(dist > kSureMarginM) || !(pq.dot(d0) > kSureMarginM * dist)) return false;  // coincident or maybe flipped
+  const double bound = r - cos_tie_break_ * dist + lin_shift_[k] + kSureMarginM;
+  return scan ? bound < 0.0 : bound < -reach_k_[k] - 1e-9;
 }
 
-void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
+// Every sample of a neighbour's prediction lies within its Reach of its sample 0, and so does
+// `now` (an interpolation of samples), so |q_k - now| <= 2 Reach; the own linearization samples
+// lie within `reach` of self_xy. Hence |lin_k - q_k| and (lin_k - q_k).d0 are both at least
+// far = |self_xy - now| - reach - 2 Reach. With far above the margin no normal is the flipped one
+// and h <= r - cos(tie_break) far for every sample: below 0 by the margin, none violates.
+bool SafetyFilter::SurelyClear(const Eigen::Vector2d& self_xy, const Eigen::Vector2d& now, double reach,
+                               double neighbour_reach, double r) const {
+  const double far = (self_xy - now).norm() - reach - 2.0 * neighbour_reach;
+  return far > kSureMarginM && r - cos_tie_break_ * far + kSureMarginM < 0.0;
+}
+
+bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
                              const StaticObstacles& obstacles, const std::vector<std::string>& names,
-                             SafetyResult* res) {
+                             SafetyResult* res, bool scan) {
   const int steps = predictor_.steps();
   const double h_s = predictor_.step_s();
   rows_.clear();
@@ -116,6 +131,10 @@ void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
         res->cause_vehicle = vehicle;
       }
     }
+  };
+  // A scan stops at the first row that `note` would take as a violation (h > 1e-12, worst = 0).
+  auto violates = [&](int k, const Eigen::Vector2d& n, const Eigen::Vector2d& q, double r) {
+    return r + n.dot(q - nominal_[k]) > 1e-12;
   };
   // How far this vehicle's own linearization trajectory strays from where it is now, and from
   // the nominal at each sample.
@@ -136,11 +155,18 @@ void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     const double r = (RightOfWay(j, *p) ? config_.radius_m : config_.emergency_radius_m) +
                      std::min(config_.stale_margin_mps * age, config_.max_stale_margin_m);
     const size_t first = rows_.size();
-    const Eigen::Vector2d d0 = Direction(self_xy, p->At(t_s).head<2>(), self_ > j);
+    const Eigen::Vector2d now = p->At(t_s).head<2>();
+    const Eigen::Vector2d d0 = Direction(self_xy, now, self_ > j);
+    if (scan && SurelyClear(self_xy, now, reach, neighbours.Reach(j), r)) continue;
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector2d q = p->At(t_s + k * h_s).head<2>();
-      if (SurelyLeftOut(k, q, d0, r)) continue;
-      AddHalfPlane(k, SeparatingNormal(lin_[k], q, d0, self_ > j), q, r);
+      if (SurelyLeftOut(k, q, d0, r, scan)) continue;
+      const Eigen::Vector2d n = SeparatingNormal(lin_[k], q, d0, self_ > j);
+      if (!scan) {
+        AddHalfPlane(k, n, q, r);
+      } else if (violates(k, n, q, r)) {
+        return true;
+      }
     }
     note(first, j < static_cast<int>(names.size()) ? names[j] : "vehicle " + std::to_string(j), j);
   }
@@ -149,7 +175,12 @@ void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     const size_t first = rows_.size();
     const Eigen::Vector2d d0 = Direction(self_xy, q, false);
     for (int k = 1; k <= steps; ++k) {
-      AddHalfPlane(k, SeparatingNormal(lin_[k], q, d0, false), q, config_.radius_m);
+      const Eigen::Vector2d n = SeparatingNormal(lin_[k], q, d0, false);
+      if (!scan) {
+        AddHalfPlane(k, n, q, config_.radius_m);
+      } else if (violates(k, n, q, config_.radius_m)) {
+        return true;
+      }
     }
     note(first, "fallen vehicle", -1);
   }
@@ -159,11 +190,19 @@ void SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     const size_t first = rows_.size();
     const Eigen::Vector2d q = b.Closest(self_xy);
     const Eigen::Vector2d n = Direction(self_xy, q, false);
-    for (int k = 1; k <= steps; ++k) AddHalfPlane(k, n, q, config_.wall_clearance_m);
+    for (int k = 1; k <= steps; ++k) {
+      if (!scan) {
+        AddHalfPlane(k, n, q, config_.wall_clearance_m);
+      } else if (violates(k, n, q, config_.wall_clearance_m)) {
+        return true;
+      }
+    }
     note(first, "wall", -1);
   }
+  if (scan) return false;
   res->rows = static_cast<int>(rows_.size());
   res->cause_violation_m = worst;
+  return worst > 0.0;
 }
 
 Eigen::Vector2d SafetyFilter::SolveQp() {
@@ -199,7 +238,11 @@ SafetyResult SafetyFilter::Filter(double t_s, const Eigen::Vector3d& position_m,
   const Eigen::Vector2d self_xy = position_m.head<2>();
   predictor_.Predict(self_xy, velocity_mps.head<2>(), nominal.position_m.head<2>(), &nominal_);
   lin_ = nominal_;
-  BuildRows(t_s, self_xy, neighbours, obstacles, names, &res);
+  // Most ticks nothing conflicts: a scan that stops at the first violation decides it without
+  // building the rows (they would all be dropped; res.rows stays 0, as without a QP).
+  if (BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/true)) {
+    BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/false);
+  }
 
   // The floor: a bound on the altitude setpoint alone.
   if (nominal.position_m.z() < config_.min_altitude_m) {
@@ -220,7 +263,7 @@ SafetyResult SafetyFilter::Filter(double t_s, const Eigen::Vector3d& position_m,
     for (int k = 0; k <= predictor_.steps(); ++k) {
       lin_[k] = nominal_[k] + Eigen::Vector2d(predictor_.Gain(0, k) * u.x(), predictor_.Gain(1, k) * u.y());
     }
-    BuildRows(t_s, self_xy, neighbours, obstacles, names, &pass);
+    BuildRows(t_s, self_xy, neighbours, obstacles, names, &pass, /*scan=*/false);
     u = SolveQp();
   }
   res.setpoint.position_m.x() += u.x();

@@ -89,11 +89,19 @@ class SafetyFilter {
   void AddHalfPlane(int k, const Eigen::Vector2d& n, const Eigen::Vector2d& q, double r);
   // Whether AddHalfPlane(k, SeparatingNormal(lin_[k], q, d0, .), q, r) is sure to leave the row
   // out, known without the normal (BuildRows' shortcut for far samples; see the definition).
-  bool SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r) const;
+  // With `scan`: sure that such a row would not be a violation (h <= 1e-12).
+  bool SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r, bool scan) const;
+  // Whether no sample of a neighbour now at `now` (its prediction's Reach `neighbour_reach`, radius
+  // r) can be a violation, known without the samples (the scan's shortcut; see the definition).
+  bool SurelyClear(const Eigen::Vector2d& self_xy, const Eigen::Vector2d& now, double reach,
+                   double neighbour_reach, double r) const;
 
   // Rows of all constraints linearized around lin_; sets res->cause, cause_violation_m, rows.
-  void BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
-                 const StaticObstacles& obstacles, const std::vector<std::string>& names, SafetyResult* res);
+  // Returns whether a row is violated (h > 0). With `scan`, builds no rows and sets nothing: it
+  // returns at the first row that would be a violation, false if there is none.
+  bool BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
+                 const StaticObstacles& obstacles, const std::vector<std::string>& names, SafetyResult* res,
+                 bool scan);
   Eigen::Vector2d SolveQp();  // the deflection u for rows_
 
   SafetyConfig config_;

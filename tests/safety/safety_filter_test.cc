@@ -89,6 +89,71 @@ TEST(SafetyFilter, UntriggeredReturnsTheSetpointBitForBit) {
   EXPECT_EQ(r.rows, 0);
 }
 
+// The filter acts exactly when a constraint of its definition (src/safety/README.md) is violated
+// by the nominal prediction, computed here by brute force over every neighbour and sample: the
+// half-plane with normal Rot(tie_break) (p_k - q_k)/|p_k - q_k|, or, for a sample past the
+// neighbour ((p_k - q_k).d0 < 0), Rot(tie_break) of d0 turned left, violated when
+// r + n.(q_k - p_k) > 0. Moving neighbours exercise the filter's shortcuts for far ones.
+TEST(SafetyFilter, ActsExactlyWhenTheNominalViolatesABoundByBruteForce) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-4.0, 4.0), vel(-1.0, 1.0);
+  int acted = 0, ambiguous = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    Scene sc;
+    const int self = 3;
+    SafetyFilter f(sc.config, PlantModel{}, self);
+    const ClosedLoopPredictor& pred = f.predictor();
+    // Every other scene is a slow one: the own vehicle near its setpoint, neighbours 0.3-2 m away
+    // and slow (where a far neighbour's shortcut decides); the others range over the arena.
+    const bool slow = trial % 2 == 1;
+    const double scale = slow ? 0.1 : 1.0;
+    const Eigen::Vector2d p0(pos(rng), pos(rng)), v0 = scale * Eigen::Vector2d(vel(rng), vel(rng));
+    const Eigen::Vector2d s = slow ? Eigen::Vector2d(p0 + 0.05 * Eigen::Vector2d(pos(rng), pos(rng)))
+                                   : Eigen::Vector2d(pos(rng), pos(rng));
+    std::vector<Eigen::Vector2d> own;
+    pred.Predict(p0, v0, s, &own);
+    double worst = -1e9;
+    for (int j = 0; j < 8; ++j) {
+      if (j == self) continue;
+      PredictedTrajectory t;
+      const double a = 0.8 * pos(rng), d = 1.15 + 0.2125 * pos(rng);  // d in 0.3 .. 2 m
+      const Eigen::Vector3d q0 = slow ? Eigen::Vector3d(p0.x() + d * std::cos(a), p0.y() + d * std::sin(a), 0.8)
+                                      : Eigen::Vector3d(pos(rng), pos(rng), 0.8);
+      const Eigen::Vector3d qv = scale * Eigen::Vector3d(vel(rng), vel(rng), 0.0);
+      for (int k = 0; k <= pred.steps(); ++k) t.position_m.push_back(q0 + qv * (k * pred.step_s()));
+      sc.table.Offer(j, t);
+      const double r = j < self ? sc.config.radius_m : sc.config.emergency_radius_m;
+      const Eigen::Vector2d now = t.At(0.0).head<2>();
+      const Eigen::Vector2d d0 = (p0 - now).normalized();
+      const double c = std::cos(sc.config.tie_break_rad), sn = std::sin(sc.config.tie_break_rad);
+      for (int k = 1; k <= pred.steps(); ++k) {
+        const Eigen::Vector2d q = t.At(k * pred.step_s()).head<2>();
+        Eigen::Vector2d n = (own[k] - q).normalized();
+        if (n.dot(d0) < 0.0) n = Eigen::Vector2d(-d0.y(), d0.x());
+        n = Eigen::Vector2d(c * n.x() - sn * n.y(), sn * n.x() + c * n.y());
+        worst = std::max(worst, r + n.dot(q - own[k]));
+      }
+    }
+    if (std::abs(worst) < 1e-9) {
+      ++ambiguous;
+      continue;
+    }
+    PositionSetpoint in;
+    in.position_m = Eigen::Vector3d(s.x(), s.y(), 0.8);
+    const SafetyResult res = f.Filter(0.0, {p0.x(), p0.y(), 0.8}, {v0.x(), v0.y(), 0.0}, in, sc.table,
+                                      sc.obstacles, sc.names);
+    EXPECT_EQ(res.deflected, worst > 0.0) << "trial " << trial << " worst " << worst;
+    if (worst > 0.0) {
+      EXPECT_NEAR(res.cause_violation_m, worst, 1e-9) << "trial " << trial;
+    }
+    acted += res.deflected;
+  }
+  EXPECT_LT(ambiguous, 5);
+  // Both outcomes are common in these scenes.
+  EXPECT_GT(acted, 100);
+  EXPECT_LT(acted, 590);
+}
+
 TEST(SafetyFilter, DeflectionKeepsTheRadiusAndIsNoLargerThanABruteForceOptimum) {
   Scene sc;
   const Eigen::Vector3d obstacle(1.5, 0.2, 0.8);
