@@ -6,7 +6,8 @@
 namespace tacsim {
 
 NeighbourTable::NeighbourTable(int team_size, double cell_m)
-    : cell_m_(cell_m), latest_(team_size), has_(team_size, 0), key_(team_size, 0), reach_(team_size, 0.0) {}
+    : cell_m_(cell_m), latest_(team_size), has_(team_size, 0), key_(team_size, 0), reach_(team_size, 0.0),
+      drift_(team_size) {}
 
 // Clamped so that a wild (but finite) position cannot overflow the packed key.
 int64_t NeighbourTable::Cell(double v) const {
@@ -31,6 +32,7 @@ bool NeighbourTable::Offer(int sender, const PredictedTrajectory& p) {
   reaches_.erase(reaches_.find(reach_[sender]));
   reach_[sender] = p.Reach();
   reaches_.insert(reach_[sender]);
+  drift_[sender] = p.HorizontalDrift();
   return true;
 }
 

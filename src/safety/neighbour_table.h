@@ -28,6 +28,8 @@ class NeighbourTable {
   void Candidates(const Eigen::Vector2d& xy, double range_m, std::vector<int>* out) const;
   double MaxReach() const { return reaches_.empty() ? 0.0 : *reaches_.rbegin(); }
   double Reach(int sender) const { return reach_[sender]; }
+  // The held prediction's straight-line fit (PredictedTrajectory::HorizontalDrift).
+  const PredictedTrajectory::Drift& Drift(int sender) const { return drift_[sender]; }
   const PredictedTrajectory* Get(int sender) const {
     return has_[sender] ? &latest_[sender] : nullptr;
   }
@@ -42,6 +44,7 @@ class NeighbourTable {
   std::vector<char> has_;
   std::vector<int64_t> key_;
   std::vector<double> reach_;
+  std::vector<PredictedTrajectory::Drift> drift_;
   std::multiset<double> reaches_;
   std::unordered_map<int64_t, std::vector<int>> cells_;
 };

@@ -44,11 +44,11 @@ SafetyFilter::SafetyFilter(const SafetyConfig& config, const PlantModel& plant, 
       self_(self_index),
       cos_tie_break_(std::cos(config.tie_break_rad)),
       sin_tie_break_(std::sin(config.tie_break_rad)),
-      reach_k_(config.Steps() + 1),
+      gain_k_(config.Steps() + 1),
       qp_(Eigen::Vector3d(2.0, 2.0, 2.0 * kSlackWeight).asDiagonal().toDenseMatrix(), 64) {
-  for (size_t k = 0; k < reach_k_.size(); ++k) {
-    const double g = std::max(std::abs(predictor_.Gain(0, k)), std::abs(predictor_.Gain(1, k)));
-    reach_k_[k] = std::sqrt(2.0) * g * config_.max_deflection_m;
+  for (size_t k = 0; k < gain_k_.size(); ++k) {
+    gain_k_[k] = std::sqrt(2.0) * std::max(std::abs(predictor_.Gain(0, k)), std::abs(predictor_.Gain(1, k)));
+    max_gain_ = std::max(max_gain_, gain_k_[k]);
   }
 }
 
@@ -102,18 +102,33 @@ bool SafetyFilter::SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::V
   const double dist = pq.norm();
   if (!(dist > kSureMarginM) || !(pq.dot(d0) > kSureMarginM * dist)) return false;  // coincident or maybe flipped
   const double bound = r - cos_tie_break_ * dist + lin_shift_[k] + kSureMarginM;
-  return scan ? bound < 0.0 : bound < -reach_k_[k] - 1e-9;
+  return scan ? bound < 0.0 : bound < -gain_k_[k] * config_.max_deflection_m - 1e-9;
 }
 
-// Every sample of a neighbour's prediction lies within its Reach of its sample 0, and so does
-// `now` (an interpolation of samples), so |q_k - now| <= 2 Reach; the own linearization samples
-// lie within `reach` of self_xy. Hence |lin_k - q_k| and (lin_k - q_k).d0 are both at least
-// far = |self_xy - now| - reach - 2 Reach. With far above the margin no normal is the flipped one
-// and h <= r - cos(tie_break) far for every sample: below 0 by the margin, none violates.
-bool SafetyFilter::SurelyClear(const Eigen::Vector2d& self_xy, const Eigen::Vector2d& now, double reach,
-                               double neighbour_reach, double r) const {
-  const double far = (self_xy - now).norm() - reach - 2.0 * neighbour_reach;
-  return far > kSureMarginM && r - cos_tie_break_ * far + kSureMarginM < 0.0;
+// Both trajectories as straight lines plus residuals: the own samples lin_k = lin_0 + v k h + e
+// with |e| <= own_drift_.residual_m, and the neighbour's q_k = At(t_s + k h) within its fit's
+// residual (plus |v_q| x the time outside its span, where At holds an end sample). So
+// lin_k - q_k = A + B k h + e'' with A = lin_0 - front - v_q (t_s - stamp), B = v - v_q and
+// |e''| <= E, and over k = 1..K both |lin_k - q_k| and (lin_k - q_k).d0 are at least the segment
+// A + B t (t in [h, K h]) less E: its distance from the origin, and its smaller end along d0.
+// With both above the margin no normal is the flipped one, and every sample's
+// h <= r - cos(tie_break) |lin_k - q_k| + |lin_k - nominal_k| lies below that bound.
+bool SafetyFilter::SurelyClear(double t_s, const Eigen::Vector2d& self_xy, const PredictedTrajectory& p,
+                               const PredictedTrajectory::Drift& drift, const Eigen::Vector2d& d0, double r,
+                               bool scan) const {
+  const double h = predictor_.step_s(), t_end = predictor_.steps() * h;
+  const double span = (static_cast<int>(p.position_m.size()) - 1) * p.step_s;
+  const double outside = std::max(0.0, t_s + t_end - (p.stamp_s + span)) + std::max(0.0, p.stamp_s - (t_s + h));
+  const double e = own_drift_.residual_m + drift.residual_m + drift.velocity_mps.norm() * outside;
+  const Eigen::Vector2d a = lin_.front() - p.position_m.front().head<2>() - drift.velocity_mps * (t_s - p.stamp_s);
+  const Eigen::Vector2d b = own_drift_.velocity_mps - drift.velocity_mps;
+  const double bb = b.squaredNorm();
+  const double t = bb > 0.0 ? std::clamp(-a.dot(b) / bb, h, t_end) : h;
+  const double dist = (a + b * t).norm() - e;
+  const double along = std::min(a.dot(d0) + b.dot(d0) * h, a.dot(d0) + b.dot(d0) * t_end) - e;
+  if (!(dist > kSureMarginM) || !(along > kSureMarginM)) return false;
+  const double bound = r - cos_tie_break_ * dist + max_shift_ + kSureMarginM;
+  return scan ? bound < 0.0 : bound < -max_gain_ * config_.max_deflection_m - 1e-9;
 }
 
 bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const NeighbourTable& neighbours,
@@ -141,7 +156,19 @@ bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
   double reach = 0.0;
   for (const auto& q : lin_) reach = std::max(reach, (q - self_xy).norm());
   lin_shift_.resize(lin_.size());
-  for (size_t k = 0; k < lin_.size(); ++k) lin_shift_[k] = (lin_[k] - nominal_[k]).norm();
+  max_shift_ = 0.0;
+  for (size_t k = 0; k < lin_.size(); ++k) {
+    lin_shift_[k] = (lin_[k] - nominal_[k]).norm();
+    max_shift_ = std::max(max_shift_, lin_shift_[k]);
+  }
+  // The own samples' straight-line fit, as HorizontalDrift fits a received prediction.
+  const int steps_k = static_cast<int>(lin_.size()) - 1;
+  own_drift_.velocity_mps = (lin_.back() - lin_.front()) / (steps_k * h_s);
+  own_drift_.residual_m = 0.0;
+  for (int k = 1; k < steps_k; ++k) {
+    own_drift_.residual_m =
+        std::max(own_drift_.residual_m, (lin_[k] - lin_.front() - own_drift_.velocity_mps * (k * h_s)).norm());
+  }
   const double r_max = config_.radius_m + config_.max_stale_margin_m;
   // Neighbours: candidates from the grid, a bounding-circle test, then the exact test over the
   // horizon.
@@ -157,7 +184,7 @@ bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     const size_t first = rows_.size();
     const Eigen::Vector2d now = p->At(t_s).head<2>();
     const Eigen::Vector2d d0 = Direction(self_xy, now, self_ > j);
-    if (scan && SurelyClear(self_xy, now, reach, neighbours.Reach(j), r)) continue;
+    if (SurelyClear(t_s, self_xy, *p, neighbours.Drift(j), d0, r, scan)) continue;
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector2d q = p->At(t_s + k * h_s).head<2>();
       if (SurelyLeftOut(k, q, d0, r, scan)) continue;
@@ -240,9 +267,8 @@ SafetyResult SafetyFilter::Filter(double t_s, const Eigen::Vector3d& position_m,
   lin_ = nominal_;
   // Most ticks nothing conflicts: a scan that stops at the first violation decides it without
   // building the rows (they would all be dropped; res.rows stays 0, as without a QP).
-  if (BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/true)) {
-    BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/false);
-  }
+  const bool violated = BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/true);
+  if (violated) BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/false);
 
   // The floor: a bound on the altitude setpoint alone.
   if (nominal.position_m.z() < config_.min_altitude_m) {
@@ -250,7 +276,7 @@ SafetyResult SafetyFilter::Filter(double t_s, const Eigen::Vector3d& position_m,
     res.deflected = true;
     if (res.cause_violation_m <= 0.0) res.cause = "floor";
   }
-  if (res.cause_violation_m <= 0.0) {
+  if (!violated) {
     res.deflection_m = res.setpoint.position_m - nominal.position_m;
     return res;  // untouched in the horizontal plane: no QP
   }

@@ -58,7 +58,7 @@ struct SafetyResult {
   std::string cause;               // the worst nominal violation: "uav2", "wall", "fallen uav3", "floor"
   int cause_vehicle = -1;          // vehicle index behind `cause`, -1 if none
   double cause_violation_m = 0.0;  // how far inside the bound the nominal prediction went [m]
-  int rows = 0;                    // QP constraint rows (not counting bounds)
+  int rows = 0;                    // QP constraint rows (not counting bounds); 0: no QP
 };
 
 class SafetyFilter {
@@ -91,10 +91,10 @@ class SafetyFilter {
   // out, known without the normal (BuildRows' shortcut for far samples; see the definition).
   // With `scan`: sure that such a row would not be a violation (h <= 1e-12).
   bool SurelyLeftOut(int k, const Eigen::Vector2d& q, const Eigen::Vector2d& d0, double r, bool scan) const;
-  // Whether no sample of a neighbour now at `now` (its prediction's Reach `neighbour_reach`, radius
-  // r) can be a violation, known without the samples (the scan's shortcut; see the definition).
-  bool SurelyClear(const Eigen::Vector2d& self_xy, const Eigen::Vector2d& now, double reach,
-                   double neighbour_reach, double r) const;
+  // Whether SurelyLeftOut (with `scan` as given) holds for every sample of neighbour prediction
+  // p (its straight-line fit `drift`, radius r), known without the samples (see the definition).
+  bool SurelyClear(double t_s, const Eigen::Vector2d& self_xy, const PredictedTrajectory& p,
+                   const PredictedTrajectory::Drift& drift, const Eigen::Vector2d& d0, double r, bool scan) const;
 
   // Rows of all constraints linearized around lin_; sets res->cause, cause_violation_m, rows.
   // Returns whether a row is violated (h > 0). With `scan`, builds no rows and sets nothing: it
@@ -104,12 +104,16 @@ class SafetyFilter {
                  bool scan);
   Eigen::Vector2d SolveQp();  // the deflection u for rows_
 
+
   SafetyConfig config_;
   ClosedLoopPredictor predictor_;
   int self_;
   double cos_tie_break_, sin_tie_break_;  // of config_.tie_break_rad
-  std::vector<double> reach_k_;           // sqrt(2) max(|G_0k|, |G_1k|) max_deflection_m
+  std::vector<double> gain_k_;            // sqrt(2) max(|G_0k|, |G_1k|): |n'G_k|_1 for any unit n
+  double max_gain_ = 0.0;                 // over k
   std::vector<double> lin_shift_;         // |lin_k - nominal_k| of the current pass
+  double max_shift_ = 0.0;                // over k
+  PredictedTrajectory::Drift own_drift_;  // straight-line fit of lin_
   mpc::QpSolver qp_;
   std::vector<Eigen::Vector2d> nominal_;  // own nominal prediction, samples 0..K
   std::vector<Eigen::Vector2d> lin_;      // where the half-planes are chosen (nominal, then deflected)

@@ -29,6 +29,24 @@ struct PredictedTrajectory {
     const double f = u - k;
     return (1.0 - f) * position_m[k] + f * position_m[k + 1];
   }
+  // The straight line through sample 0 at the mean horizontal velocity (last - first) / span,
+  // and the largest horizontal distance of any sample from it: At(t) lies within residual_m of
+  // the line for t in the span, and within residual_m + |velocity| x (time outside it) beyond.
+  struct Drift {
+    Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+    double residual_m = 0.0;
+  };
+  Drift HorizontalDrift() const {
+    Drift d;
+    const int last = static_cast<int>(position_m.size()) - 1;
+    if (last <= 0) return d;
+    const Eigen::Vector2d p0 = position_m.front().head<2>();
+    d.velocity_mps = (position_m.back().head<2>() - p0) / (last * step_s);
+    for (int k = 1; k < last; ++k) {
+      d.residual_m = std::max(d.residual_m, (position_m[k].head<2>() - p0 - d.velocity_mps * (k * step_s)).norm());
+    }
+    return d;
+  }
   // Largest horizontal distance of any sample from sample 0 [m] (for the neighbour search).
   double Reach() const {
     double r = 0.0;

@@ -277,6 +277,37 @@ TEST(SafetyFilter, BallisticPredictionFallsToTheFloor) {
   EXPECT_EQ(p.At(3.0).z(), 0.0);
 }
 
+// The straight-line fit the filter uses to rule out far neighbours: every interpolated point of a
+// random trajectory lies within the residual of the line inside the span, and within the
+// residual plus |v| x the time outside it beyond (where At() holds an end sample).
+TEST(PredictedTrajectory, HorizontalDriftBoundsEveryPointItInterpolates) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> step(-0.3, 0.3), time(-1.0, 5.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    PredictedTrajectory t;
+    t.stamp_s = 10.0;
+    t.step_s = 0.1;
+    Eigen::Vector3d p(1.0, 2.0, 0.8);
+    for (int k = 0; k <= 30; ++k) {
+      t.position_m.push_back(p);
+      p += Eigen::Vector3d(step(rng) + 0.1, step(rng), 0.0);
+    }
+    const PredictedTrajectory::Drift d = t.HorizontalDrift();
+    const double span = 3.0;
+    double worst = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      const double dt = time(rng);
+      const Eigen::Vector2d line = t.position_m.front().head<2>() + d.velocity_mps * dt;
+      const double outside = std::max(0.0, dt - span) + std::max(0.0, -dt);
+      const double off = (t.At(t.stamp_s + dt).head<2>() - line).norm();
+      EXPECT_LE(off, d.residual_m + d.velocity_mps.norm() * outside + 1e-12) << dt;
+      if (outside == 0.0) worst = std::max(worst, off);
+    }
+    // The residual is attained at a sample: not a loose bound.
+    EXPECT_GT(worst, 0.5 * d.residual_m);
+  }
+}
+
 TEST(NeighbourTable, CandidatesContainEveryoneWithinACellAndFollowUpdates) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-30.0, 30.0);
