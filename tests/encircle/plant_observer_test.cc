@@ -70,7 +70,9 @@ TEST(PlantObserverTest, DisturbanceStateConvergesToAnUnknownConstantAcceleration
       p += dt / 10 * v;
     }
     obs.Update(k * dt, sp, p, v);
-    if (k == 400) EXPECT_LT((obs.disturbance_mps2() - d).norm(), 0.1 * d.norm()) << "2 s";
+    if (k == 400) {
+      EXPECT_LT((obs.disturbance_mps2() - d).norm(), 0.1 * d.norm()) << "2 s";
+    }
   }
   EXPECT_LT((obs.disturbance_mps2() - d).norm(), 1e-3 * d.norm());
   EXPECT_LT((obs.position_m() - p).norm(), 1e-5);

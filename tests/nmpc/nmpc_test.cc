@@ -71,7 +71,9 @@ TEST(NonlinearMpcTest, LinearModelEqualsLinearMpc) {
         EXPECT_NEAR(a.cost, b.cost, 1e-8 * std::max(1.0, std::fabs(a.cost))) << "step " << k;
         EXPECT_NEAR(a.slack, b.slack, 1e-8) << "step " << k;
         EXPECT_LT((a.y_predicted - b.y_predicted).cwiseAbs().maxCoeff(), 1e-8) << "step " << k;
-        if (mode == SqpMode::kSqp) EXPECT_TRUE(b.converged);
+        if (mode == SqpMode::kSqp) {
+          EXPECT_TRUE(b.converged);
+        }
         if (a.u.cwiseAbs().maxCoeff() >= 0.2 - 1e-9) ++bound_steps;
         x = model.a * x + model.b * (a.u + Eigen::Vector2d(0.02, -0.01));
       }
@@ -231,7 +233,9 @@ TEST(NonlinearMpcTest, ConvergedSqpSatisfiesKkt) {
     opt.mode = SqpMode::kSqp;
     opt.max_sqp_iterations = 200;
     NonlinearMpc nmpc(model, PolarConfig(), opt);
-    Nlp nlp{model, nmpc.config()};
+    Nlp nlp;
+    nlp.model = model;
+    nlp.cfg = nmpc.config();
     nlp.x0 = Eigen::Vector3d(1.0 + 1.3 * std::fabs(u(rng)), 0.4 * u(rng), 0.1 + 0.25 * u(rng));
     nlp.u_prev = Eigen::Vector2d(0.6 * u(rng), 0.6 * u(rng));
     nlp.ref = Eigen::Vector2d(1.0, 0.15);
