@@ -74,7 +74,7 @@ Flight FlyOnPlant(const FlightSetup& setup) {
     TacticContext ctx;
     ctx.self_index = i;
     ctx.team_size = n;
-    ctx.vehicle_name = "q" + std::to_string(i + 1);
+    ctx.vehicle_name = std::string("q").append(std::to_string(i + 1));  // not "q" + ...: GCC 12 -Wrestrict false positive
     ctx.initial_position_m = setup.starts[i];
     ctx.period_s = setup.period_s;
     ctx.inner_period_s = setup.inner_period_s;
