@@ -33,7 +33,7 @@ struct Team {
       pos.emplace_back(2.5 * (i % side) + 0.3 * u(rng), 2.5 * (i / side) + 0.3 * u(rng), 1.0);
       const double a = M_PI * u(rng);
       vel.emplace_back(0.5 * std::cos(a), 0.5 * std::sin(a), 0.0);
-      names.push_back("v" + std::to_string(i));
+      names.push_back(std::string("v").append(std::to_string(i)));  // GCC 12 -Wrestrict false positive on "v" + ...
     }
     for (int i = 0; i < n; ++i) {
       PositionSetpoint s;
