@@ -56,8 +56,11 @@ ContactGate::ContactGate(const mjModel* m, const mjData* d, int root_body, int r
 bool ContactGate::ContactsImpossible(const mjModel* m, const mjData* d) const {
   if (!active_) return false;
   const mjtNum* p = d->qpos + qpos_adr_;  // the root body's position (its free joint's)
-  // Integrators that collide at intermediate states (RK4) move the root by at most |v| dt.
-  const mjtNum travel = mju_norm3(d->qvel + qvel_adr_) * m->opt.timestep;
+  // Euler and implicit collide at the step's start state only. RK4 also collides at its stages,
+  // whose positions move by at most dt x the stages' speeds: |v| plus what the acceleration adds
+  // within the step, allowed for as 10 m/s (10^4 m/s^2 at 1 kHz, far beyond any flight).
+  const mjtNum speed = mju_norm3(d->qvel + qvel_adr_) + (m->opt.integrator == mjINT_RK4 ? 10.0 : 0.0);
+  const mjtNum travel = speed * m->opt.timestep;
   if (!std::isfinite(travel)) return false;
   for (const Static& s : statics_) {
     const mjtNum need = s.reach + travel + kAllowanceM;

@@ -24,7 +24,8 @@ class ContactGate {
   bool active() const { return active_; }
   // True only when no geom of the vehicle can be within reach of a static geom it may collide
   // with during the step from d's state (qpos, qvel): bounding spheres about the root, planes as
-  // infinite planes, margins summed, the root's travel |v| dt added, a 1e-6 m allowance on top.
+  // infinite planes, margins summed, the root's travel in the step added (|v| dt; with RK4, whose
+  // stages collide too, (|v| + 10 m/s) dt), a 1e-6 m allowance on top.
   bool ContactsImpossible(const mjModel* m, const mjData* d) const;
   // Sets or clears mjDSBL_CONTACT in m->opt.disableflags for the next mj_step. A model whose own
   // flags disable contacts keeps them disabled.

@@ -87,6 +87,25 @@ TEST(ContactGate, CountsTheTravelOfTheStep) {
   EXPECT_FALSE(gate.ContactsImpossible(w.m, w.d));
 }
 
+// RK4 collides at its stages too: a vehicle falling onto the floor, stepped with RK4 and contacts
+// gated step by step, feels the floor at the same step, bit for bit, as with contacts always on.
+TEST(ContactGate, Rk4StepsAreTheSameAsWithContactsAlwaysOn) {
+  World gated(kQball), always(kQball);
+  gated.m->opt.integrator = always.m->opt.integrator = mjINT_RK4;
+  const ContactGate gate(gated.m, gated.d, gated.body, gated.qpos, gated.qvel);
+  for (World* w : {&gated, &always}) w->Place(0.4, 0.3, -0.2, -1.5);
+  int off = 0;
+  for (int step = 0; step < 600; ++step) {
+    gate.Apply(gated.m, gated.d);
+    off += (gated.m->opt.disableflags & mjDSBL_CONTACT) != 0;
+    mj_step(gated.m, gated.d);
+    mj_step(always.m, always.d);
+  }
+  EXPECT_GT(off, 50);  // gated while it fell
+  for (int k = 0; k < gated.m->nq; ++k) EXPECT_EQ(gated.d->qpos[k], always.d->qpos[k]) << k;
+  EXPECT_LT(gated.d->qpos[gated.qpos + 2], 0.2);  // it did land
+}
+
 TEST(ContactGate, KeepsContactsTheModelDisablesItself) {
   World w(kQball);
   w.m->opt.disableflags |= mjDSBL_CONTACT;
