@@ -87,7 +87,7 @@ TEST(ThreadsTest, AnyThreadCountWritesTheSameOutputs) {
   EXPECT_NE(one.events.find(",safety,"), std::string::npos);
   EXPECT_NE(one.events.find(",crash,"), std::string::npos);
   for (int threads : {2, 3}) {
-    const Outputs many = RunWith(threads, d / ("t" + std::to_string(threads)));
+    const Outputs many = RunWith(threads, d / std::string("t").append(std::to_string(threads)));
     EXPECT_TRUE(many.log == one.log) << threads << " threads: log.csv differs from 1 thread's";
     EXPECT_TRUE(many.events == one.events) << threads << " threads: events.csv differs from 1 thread's";
     EXPECT_EQ(many.metrics, one.metrics) << threads << " threads";
