@@ -161,14 +161,8 @@ bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     lin_shift_[k] = (lin_[k] - nominal_[k]).norm();
     max_shift_ = std::max(max_shift_, lin_shift_[k]);
   }
-  // The own samples' straight-line fit, as HorizontalDrift fits a received prediction.
-  const int steps_k = static_cast<int>(lin_.size()) - 1;
-  own_drift_.velocity_mps = (lin_.back() - lin_.front()) / (steps_k * h_s);
-  own_drift_.residual_m = 0.0;
-  for (int k = 1; k < steps_k; ++k) {
-    own_drift_.residual_m =
-        std::max(own_drift_.residual_m, (lin_[k] - lin_.front() - own_drift_.velocity_mps * (k * h_s)).norm());
-  }
+  // The own samples' straight-line fit, as a received prediction's is made.
+  own_drift_ = PredictedTrajectory::FitDrift(lin_, h_s);
   const double r_max = config_.radius_m + config_.max_stale_margin_m;
   // Neighbours: candidates from the grid, a bounding-circle test, then the exact test over the
   // horizon.

@@ -36,17 +36,20 @@ struct PredictedTrajectory {
     Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
     double residual_m = 0.0;
   };
-  Drift HorizontalDrift() const {
+  // The fit of any samples (3-D or horizontal) spaced step_s apart.
+  template <class Sample>
+  static Drift FitDrift(const std::vector<Sample>& samples, double step_s) {
     Drift d;
-    const int last = static_cast<int>(position_m.size()) - 1;
+    const int last = static_cast<int>(samples.size()) - 1;
     if (last <= 0) return d;
-    const Eigen::Vector2d p0 = position_m.front().head<2>();
-    d.velocity_mps = (position_m.back().head<2>() - p0) / (last * step_s);
+    const Eigen::Vector2d p0 = samples.front().template head<2>();
+    d.velocity_mps = (samples.back().template head<2>() - p0) / (last * step_s);
     for (int k = 1; k < last; ++k) {
-      d.residual_m = std::max(d.residual_m, (position_m[k].head<2>() - p0 - d.velocity_mps * (k * step_s)).norm());
+      d.residual_m = std::max(d.residual_m, (samples[k].template head<2>() - p0 - d.velocity_mps * (k * step_s)).norm());
     }
     return d;
   }
+  Drift HorizontalDrift() const { return FitDrift(position_m, step_s); }
   // Largest horizontal distance of any sample from sample 0 [m] (for the neighbour search).
   double Reach() const {
     double r = 0.0;
