@@ -27,8 +27,8 @@
 #include "src/sensing/comms.h"
 #include "src/estimation/vehicle_sensing.h"
 #include "src/sim/compose.h"
-#include "src/sim/contact_gate.h"
 #include "src/sim/log.h"
+#include "src/sim/physics_worlds.h"
 #include "src/sim/thread_pool.h"
 #include "src/vehicle/binding.h"
 #include "src/vehicle/qball_controller.h"
@@ -46,7 +46,7 @@ struct VehicleRuntime {
   int cage_geom = -1;
   // Where its physics runs (the scenario's physics_worlds): its own MuJoCo world, or the composed
   // scene shared with the team, in which case these are model() and data() and world_ids are
-  // the ids above. Owned by the Simulation.
+  // the ids above. Owned by the PhysicsWorlds (src/sim/physics_worlds.h).
   mjModel* world_model = nullptr;
   mjData* world_data = nullptr;
   VehicleBinding world_ids;
@@ -135,11 +135,11 @@ class Simulation {
   // The composed scene (every vehicle, the world and the target). With per-vehicle worlds its
   // data is brought up to date from them (mj_forward) when asked for, so observers and renderers
   // see one scene either way.
-  const mjModel* model() const { return model_.get(); }
-  const mjData* data() const;
+  const mjModel* model() const { return worlds_->scene_model(); }
+  const mjData* data() const { return worlds_->scene_data(); }
   // The scenario's physics_worlds: every vehicle steps in its own MuJoCo world (false, the
   // default), or the team shares the composed scene (true).
-  bool shared_world() const { return scenario_.physics_worlds == Scenario::PhysicsWorlds::kShared; }
+  bool shared_world() const { return worlds_->shared(); }
   double time_s() const { return step_ * dt_; }
   const std::vector<VehicleRuntime>& vehicles() const { return vehicles_; }
   Eigen::Vector3d target_position() const;  // the truth [m] (zero without a target)
@@ -159,7 +159,6 @@ class Simulation {
 
  private:
   void Build(const TacticMaker& make_tactic);
-  void ReadTruth(VehicleRuntime& v);
   Observation MakeObservation(int i, bool with_inbox);
   void TacticTick();
   void ApplyCommand(int i, Command cmd);  // a tactic's output: setpoint, events, packets
@@ -167,36 +166,11 @@ class Simulation {
   void ApplyFaults();
   void Crash(int i, const std::string& why);  // once per vehicle: event, metrics, mode
   void Crash(int i, const std::string& why, double t_s);  // the same at time t_s
-  // MuJoCo resets the whole mjData when any qpos/qvel/qacc is non-finite or beyond mjMAXVAL
-  // (mj_checkPos/Vel/Acc). Step() saves the state before mj_step and, after such a reset,
-  // restores it, takes the vehicle the bad value belongs to out of the arena (crashed,
-  // "non-finite state") and redoes the step, so the others fly on.
-  // One MuJoCo world and the vehicles stepping in it: the composed scene with the whole team, or
-  // one vehicle's own world.
-  struct World {
-    MjModelPtr own_model;  // a vehicle's own world; the shared world is model_ / data_
-    MjDataPtr own_data;
-    mjModel* m = nullptr;
-    mjData* d = nullptr;
-    std::vector<int> members;  // its vehicles
-    // SaveStepState(): what mj_step reads, as it was before the step.
-    std::vector<mjtNum> saved_qpos, saved_qvel, saved_act, saved_warmstart, saved_ctrl, saved_xfrc,
-        saved_qfrc, saved_mocap_pos, saved_mocap_quat;
-    mjtNum saved_time = 0.0;
-    // A vehicle's own world: contacts off for a step that cannot have one (src/sim/contact_gate.h).
-    std::optional<ContactGate> gate;
-  };
-  void BuildWorlds();
-  void StepWorld(World& w);  // save, mj_step, recover (below)
-  void SaveStepState(World& w);
-  bool RecoverFromMujocoReset(World& w);
-  void TakeOutOfArena(VehicleRuntime& v);
-  // Vehicle i after mj_step, at the new time t_s: parking, truth, the next mocap sample, crash
-  // tests.
+  // Out of the arena (the remove fault, or a MuJoCo reset over its state): motors off, and
+  // PhysicsWorlds::Remove.
+  void TakeOutOfArena(int i);
+  // Vehicle i after mj_step, at the new time t_s: truth, the next mocap sample, crash tests.
   void AfterPhysics(int i, double t_s);
-  void CheckContacts();      // shared world: cage-to-cage contacts end both vehicles
-  void CheckCageOverlaps();  // per-vehicle worlds: the same test, between the worlds
-  void SyncView() const;     // the composed scene's data from the per-vehicle worlds
   void LogTick();
   void Event(const std::string& vehicle, const std::string& event, const std::string& detail);
   void Event(const std::string& vehicle, const std::string& event, const std::string& detail, double t_s);
@@ -214,12 +188,11 @@ class Simulation {
 
   Scenario scenario_;
   std::string scene_xml_;
-  MjModelPtr model_;
-  mutable MjDataPtr data_;
+  std::unique_ptr<PhysicsWorlds> worlds_;
+  PhysicsWorlds::StepHooks step_hooks_;
   double dt_ = 0.001;
   long step_ = 0;
   long steps_per_low_level_ = 5, steps_per_tactic_ = 500, steps_per_log_ = 50;
-  int target_mocap_id_ = -1;
   std::vector<VehicleRuntime> vehicles_;
   std::unique_ptr<CommsChannel> comms_;
   std::unique_ptr<WrenchSource> wrench_source_;
@@ -238,18 +211,9 @@ class Simulation {
   long safety_interventions_ = 0;
   std::vector<std::string> safety_names_;
   std::vector<char> safety_gone_;  // crashed or removed: forgotten by every table
-  std::vector<World> worlds_;      // one (shared) or one per vehicle
-  // Per-vehicle worlds: the composed scene's data is made on first use and brought up to date
-  // when it is asked for after a step (SyncView); index maps from each vehicle's world into it.
-  struct ViewMap {
-    std::vector<std::pair<int, int>> qpos, qvel, ctrl, act, body;  // (world index, scene index)
-  };
-  std::vector<ViewMap> view_maps_;
-  mutable bool view_stale_ = false;
   std::unique_ptr<ThreadPool> pool_;
   bool deferring_ = false;                        // events go to deferred_ (parallel phases)
   std::vector<std::vector<EventRecord>> deferred_;  // per vehicle, twice (Step)
-  std::vector<int> cage_owner_;                   // geom id -> vehicle whose cage it is, or -1
   double cos_crash_tilt_ = -1.0;                  // below it the tilt test is evaluated exactly
   bool parallel_team_ = false;                    // team large enough to share its work on the pool
   std::vector<Eigen::Vector3d> positions_;        // TacticTick scratch: true positions
@@ -257,13 +221,6 @@ class Simulation {
   std::vector<Observation> observations_;         // TacticTick scratch (parallel path)
   std::vector<Command> commands_;
   std::vector<PredictedTrajectory> predictions_;  // SafetyTick scratch: what each broadcasts
-  struct Cage {                                   // CheckCageOverlaps scratch
-    const mjtNum* pos;
-    mjtNum r, margin, lo, hi;                     // radius, margin, x interval
-    int contype, conaffinity, vehicle;
-  };
-  std::vector<Cage> cages_;
-  std::vector<std::pair<int, int>> cage_pairs_;
 };
 
 }  // namespace tacsim

@@ -43,13 +43,14 @@ void Simulation::SafetyBuild() {
   // scenery: worlds/lab_4x4.xml's room walls are drawn for the eye and the wake only, and taking
   // them as obstacles would break lab_switch, whose circle (target (1.9, 0.4), R_D = 1 m) reaches
   // x = 2.9 m, 8 cm from the drawn wall's face (src/safety/README.md, Walls).
-  for (int g = 0; g < model_->ngeom; ++g) {
-    if (model_->geom_bodyid[g] != 0 || model_->geom_type[g] != mjGEOM_BOX) continue;
-    if (model_->geom_contype[g] == 0 && model_->geom_conaffinity[g] == 0) continue;
-    const mjtNum* q = model_->geom_quat + 4 * g;
+  const mjModel* scene = model();
+  for (int g = 0; g < scene->ngeom; ++g) {
+    if (scene->geom_bodyid[g] != 0 || scene->geom_type[g] != mjGEOM_BOX) continue;
+    if (scene->geom_contype[g] == 0 && scene->geom_conaffinity[g] == 0) continue;
+    const mjtNum* q = scene->geom_quat + 4 * g;
     ObstacleBox b;
-    b.centre_m = Eigen::Vector2d(model_->geom_pos[3 * g], model_->geom_pos[3 * g + 1]);
-    b.half_m = Eigen::Vector2d(model_->geom_size[3 * g], model_->geom_size[3 * g + 1]);
+    b.centre_m = Eigen::Vector2d(scene->geom_pos[3 * g], scene->geom_pos[3 * g + 1]);
+    b.half_m = Eigen::Vector2d(scene->geom_size[3 * g], scene->geom_size[3 * g + 1]);
     b.yaw_rad = std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
     obstacles_.boxes.push_back(b);
   }
