@@ -165,6 +165,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     t_vehicle = static_cast<int>(vehicles_.size()) + i;  // after every world's step events
     AfterPhysics(i, (step_ + 1) * dt_);
   };
+  DeclareSchedule();
   for (int i = 0; i < n; ++i) {
     VehicleRuntime& v = vehicles_[i];
     worlds_->ReadTruth(i, &v.truth);
@@ -510,41 +511,86 @@ void Simulation::LogTick() {
   for (auto* s : sinks_) s->Row(row, texts);
 }
 
-void Simulation::Step() {
-  const double t = time_s();
-  if (has_target()) worlds_->PlaceTarget(target_position());
-  ApplyFaults();
+void Simulation::DeclareSchedule() {
+  schedule_ = std::make_unique<Schedule>(scenario_.rates.physics_hz);
+  Schedule& s = *schedule_;
+  const int physics = s.AddClock("physics", 1, "rates.physics_hz");
+  const int log = s.AddClock("log", steps_per_log_, "rates.log_hz");
+  const int tactic = s.AddClock("tactic", steps_per_tactic_, "rates.tactic_period_s");
+  const int low_level = s.AddClock("low level", steps_per_low_level_, "rates.low_level_hz");
+  if (safety_comms_) {
+    s.AddClock("safety broadcast", steps_per_broadcast_, "safety.broadcast_period_s", 0.0,
+               "within the safety task: each vehicle's prediction -> the safety radio");
+  }
+  std::vector<double> mocap_hz;
+  for (const auto& v : scenario_.vehicles) {
+    if (std::find(mocap_hz.begin(), mocap_hz.end(), v.mocap.rate_hz) == mocap_hz.end()) mocap_hz.push_back(v.mocap.rate_hz);
+  }
+  if (mocap_hz.size() == 1) {
+    s.AddClock("motion capture", 0, "mocap.rate_hz", mocap_hz[0],
+               "a new pose sample in each vehicle's sensing model (taken in the physics task)");
+  }
+
+  s.AddTask("target", physics, "the target's mocap body <- the scenario's motion (with a target)", [this] {
+    if (has_target()) worlds_->PlaceTarget(target_position());
+  });
+  s.AddTask("faults", physics, "faults due now (a motor off, all off, removal)", [this] { ApplyFaults(); });
   // The motion-capture samples of this step were taken at the end of the last one (AfterPhysics;
   // the first in Build): the same truth at the same time, one pass over the vehicles fewer.
-  if (step_ % steps_per_log_ == 0) LogTick();
-  if (step_ % steps_per_tactic_ == 0 && t >= scenario_.takeoff_s - 1e-9) TacticTick();
-  if (step_ % steps_per_low_level_ == 0) LowLevelTick();
-  if (step_ % steps_per_low_level_ == 0) SafetyTick();
+  s.AddTask("log", log, "a log.csv row (truth, setpoints, motors, reports), metrics tick", [this] { LogTick(); });
+  s.AddTask("tactic", tactic,
+            "from flight.takeoff_s on: Observation (estimate, target if sensed, inbox) -> Tactic::Step() -> "
+            "setpoint, packets",
+            [this] {
+              if (time_s() >= scenario_.takeoff_s - 1e-9) TacticTick();
+            });
+  s.AddTask("low level", low_level,
+            "estimate -> take-off ramp or the tactic's inner loop -> safety filter -> PID cascade -> motors",
+            [this] { LowLevelTick(); });
+  s.AddTask("safety", low_level,
+            "safety layer on: the safety radio's inbox -> neighbour tables; on the safety broadcast clock, "
+            "predictions out",
+            [this] { SafetyTick(); });
+  s.AddTask("wrenches", physics, "external wrench sources (aero) -> xfrc_applied", [this] { ApplyWrenches(); });
+  s.AddTask("physics", physics,
+            "mj_step of every world (with reset recovery); per vehicle: truth, the next mocap sample, crash "
+            "tests; the clock advances",
+            [this] { StepPhysics(); });
+  s.AddTask("collisions", physics, "cage-to-cage pairs -> both vehicles crash", [this] {
+    for (const auto& [a, b] : worlds_->Collisions()) {
+      Crash(a, "collision with " + vehicles_[b].name);
+      Crash(b, "collision with " + vehicles_[a].name);
+    }
+  });
+  s.AddTask("observers", physics, "step observers (video)", [this] {
+    for (const auto& o : observers_) o(*this);
+  });
+}
 
+void Simulation::ApplyWrenches() {
   worlds_->ClearWrenches();
-  if (wrench_source_) {
-    for (size_t i = 0; i < vehicles_.size(); ++i) {
-      force_[i].setZero();
-      torque_[i].setZero();
-    }
-    wrench_source_->Apply(t, dt_, vehicles_, &force_, &torque_);
-    for (size_t i = 0; i < vehicles_.size(); ++i) {
-      if (!force_[i].allFinite() || !torque_[i].allFinite()) continue;  // never inject NaN
-      worlds_->SetWrench(static_cast<int>(i), force_[i], torque_[i]);
-    }
+  if (!wrench_source_) return;
+  for (size_t i = 0; i < vehicles_.size(); ++i) {
+    force_[i].setZero();
+    torque_[i].setZero();
   }
+  wrench_source_->Apply(time_s(), dt_, vehicles_, &force_, &torque_);
+  for (size_t i = 0; i < vehicles_.size(); ++i) {
+    if (!force_[i].allFinite() || !torque_[i].allFinite()) continue;  // never inject NaN
+    worlds_->SetWrench(static_cast<int>(i), force_[i], torque_[i]);
+  }
+}
+
+void Simulation::StepPhysics() {
   // Events of the step are held: those of the worlds' steps (at t) go out before those after
   // them (at t + dt), in vehicle order each, as from one shared world's two passes.
   deferring_ = static_cast<bool>(event_sink_);
   worlds_->Step(step_hooks_, parallel_team_ && pool_->size() > 1 ? pool_.get() : nullptr);
   if (deferring_) FlushEvents();
   ++step_;
-  for (const auto& [a, b] : worlds_->Collisions()) {
-    Crash(a, "collision with " + vehicles_[b].name);
-    Crash(b, "collision with " + vehicles_[a].name);
-  }
-  for (const auto& o : observers_) o(*this);
 }
+
+void Simulation::Step() { schedule_->Run(step_); }
 
 void Simulation::Run(double until_s) {
   const double end = until_s > 0.0 ? std::min(until_s, scenario_.duration_s) : scenario_.duration_s;

@@ -1,12 +1,8 @@
 // The fixed-rate multi-clock runner. One physics clock (default 1 kHz) drives everything; the
-// motion-capture model, the low-level PID cascade (default 200 Hz), the tactics (default 0.5 s),
-// the logger and any observers (video) tick on integer divisions of it, so runs are deterministic.
-//
-// Per physics step k (t = k dt):
-//   target mocap body <- scenario motion; each vehicle's true state -> mocap model
-//   tactic tick (t >= take-off end): Observation (estimate, target if sensed, inbox) -> Step()
-//   low-level tick: inner loop (if the tactic has one) -> setpoint; PID cascade -> motor commands
-//   external wrenches (aero hook) -> xfrc_applied; mj_step; crash checks; log tick
+// low-level PID cascade (default 200 Hz), the tactics (default 0.5 s), the safety layer, the
+// logger and any observers (video) tick on integer divisions of it, so runs are deterministic.
+// The clocks and the order of the work within a physics step are declared in one place,
+// DeclareSchedule (src/sim/schedule.h), and printed by `tacsim run --print-schedule`.
 // Per-vehicle parts of these run on a thread pool (the scenario's `threads`); see ForEachVehicle.
 // Outputs do not depend on the thread count.
 #ifndef TACSIM_SRC_SIM_SIMULATION_H_
@@ -29,6 +25,7 @@
 #include "src/sim/compose.h"
 #include "src/sim/log.h"
 #include "src/sim/physics_worlds.h"
+#include "src/sim/schedule.h"
 #include "src/sim/thread_pool.h"
 #include "src/vehicle/binding.h"
 #include "src/vehicle/qball_controller.h"
@@ -127,8 +124,10 @@ class Simulation {
   bool stopped_early() const { return stopped_early_; }
   // Runs to the scenario's duration (or until `until_s` if smaller). Never throws from the loop.
   void Run(double until_s = -1.0);
-  // One physics step.
+  // One physics step: the schedule's tasks due at it.
   void Step();
+  // The clocks and the step order (src/sim/schedule.h).
+  const Schedule& schedule() const { return *schedule_; }
 
   const Scenario& scenario() const { return scenario_; }
   const std::string& scene_xml() const { return scene_xml_; }
@@ -159,6 +158,9 @@ class Simulation {
 
  private:
   void Build(const TacticMaker& make_tactic);
+  void DeclareSchedule();  // the one place the clocks and the step order are declared
+  void ApplyWrenches();    // the wrench sources' sum -> the worlds
+  void StepPhysics();      // the worlds' step (events held), then the clock advances
   Observation MakeObservation(int i, bool with_inbox);
   void TacticTick();
   void ApplyCommand(int i, Command cmd);  // a tactic's output: setpoint, events, packets
@@ -190,6 +192,7 @@ class Simulation {
   std::string scene_xml_;
   std::unique_ptr<PhysicsWorlds> worlds_;
   PhysicsWorlds::StepHooks step_hooks_;
+  std::unique_ptr<Schedule> schedule_;
   double dt_ = 0.001;
   long step_ = 0;
   long steps_per_low_level_ = 5, steps_per_tactic_ = 500, steps_per_log_ = 50;

@@ -219,6 +219,17 @@ TEST_F(CliTest, OutputFolderThatIsAFileIsBadInput) {
   EXPECT_NE(r.output.find("not a folder"), std::string::npos) << r.output;
 }
 
+// --print-schedule prints the scenario's declared schedule (src/sim/schedule.h) and flies nothing.
+TEST_F(CliTest, PrintScheduleShowsTheDeclaredScheduleAndWritesNothing) {
+  const std::string f = Write("ok.yaml", kValid);
+  const CliResult r = RunTacsim("run --print-schedule " + f + " --set rates.log_hz=10 --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const Simulation sim(LoadScenario(f, {"rates.log_hz=10"}), MakeTactic);
+  EXPECT_EQ(r.output, sim.schedule().Describe());
+  EXPECT_NE(r.output.find("| log | 100 steps | 10 Hz |"), std::string::npos) << r.output;
+  EXPECT_TRUE(FilesIn(dir_ / "out").empty());
+}
+
 // A run that fails after the simulation (here: a finisher that throws, standing in for a video
 // encoder or disk failure) removes its temporaries and the folder it created.
 TEST_F(CliTest, FailedRunLeavesNoPartialOutput) {

@@ -22,6 +22,7 @@ void AddRunCommand(CLI::App& app) {
     std::string video;
     render::VideoOptions video_options;
     bool report = false;
+    bool print_schedule = false;
     int threads = -1;
   };
   auto args = std::make_shared<Args>();
@@ -42,11 +43,18 @@ void AddRunCommand(CLI::App& app) {
                   "any count gives the same outputs")
       ->check(CLI::Range(0, Scenario::kMaxThreads));
   cmd->add_flag("--report", args->report, "write DIR/figures and DIR/report.md after the run");
+  cmd->add_flag("--print-schedule", args->print_schedule,
+                "print the scenario's clocks and the order of work within a physics step, and exit (nothing flies)");
   cmd->callback([args] {
     InstallInterruptHandlers();
     Scenario sc = LoadScenario(args->scenario, args->sets);
     if (args->threads >= 0) sc.threads = args->threads;
     LoadTactics(&sc);
+    if (args->print_schedule) {
+      const Simulation sim(sc, MakeTactic);
+      std::fputs(sim.schedule().Describe().c_str(), stdout);
+      return;
+    }
     RunOptions opt;
     opt.out_dir = args->out;
     opt.progress = true;
