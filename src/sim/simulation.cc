@@ -11,6 +11,7 @@
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/aero_source.h"
 #include "src/sim/physics_worlds.h"
+#include "src/tactic/report.h"
 #include "src/vehicle/binding.h"
 
 namespace tacsim {
@@ -26,9 +27,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // mocap sampling, truth, crash tests); for smaller ones handing it over costs more than doing it
 // (measured on 2 idle cores: 10 hovering vehicles, 20 s, 0.82 s wall at 1 thread, 0.94 s at 2).
 constexpr int kParallelTeamMin = 16;
-
-// The vehicle whose work this thread runs (Simulation::ForEachVehicle), for held events.
-thread_local int t_vehicle = 0;
 
 std::string Fmt(double v) {
   char b[32];
@@ -145,7 +143,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   pool_ = std::make_unique<ThreadPool>(scenario_.threads);
   parallel_team_ = n >= kParallelTeamMin;
   SetWrenchSource(MakeAeroWrenchSource(scenario_));  // nullptr without an `aero:` section
-  deferred_.resize(2 * n);  // per vehicle; a second set for the per-vehicle worlds' pass (Step)
+  events_.SetSlots(2 * n);  // per vehicle; a second set for what follows the worlds' step (StepPhysics)
   // acos is decreasing: up.z above cos(crash tilt) by a margin means a tilt below it.
   cos_crash_tilt_ = std::cos(scenario_.crash_tilt_rad) + 1e-6;
   worlds_->Build(scene_ids);
@@ -157,15 +155,16 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   }
   step_hooks_.is_out = [this](int i) { return !vehicles_[i].alive && vehicles_[i].crashed; };
   step_hooks_.on_reset = [this](int i, int w) {
-    t_vehicle = w;  // held per world: in the order the worlds recovered
+    EventBus::SetSlot(w);  // held per world: in the order the worlds recovered
     TakeOutOfArena(i);
     Crash(i, "non-finite state");
   };
   step_hooks_.after = [this](int i) {
-    t_vehicle = static_cast<int>(vehicles_.size()) + i;  // after every world's step events
+    EventBus::SetSlot(static_cast<int>(vehicles_.size()) + i);  // after every world's step events
     AfterPhysics(i, (step_ + 1) * dt_);
   };
   DeclareSchedule();
+  DeclareLog();
   for (int i = 0; i < n; ++i) {
     VehicleRuntime& v = vehicles_[i];
     worlds_->ReadTruth(i, &v.truth);
@@ -213,7 +212,7 @@ Observation Simulation::MakeObservation(int i, bool with_inbox) {
   }
   if (with_inbox) {
     o.inbox = comms_->Collect(i, o.time_s);
-    if (event_sink_) {
+    if (events_.active()) {
       for (const auto& m : o.inbox) {
         Event(v.name, "packet_received", "from " + vehicles_[m.sender].name + " sent " + Fmt(m.sent_time_s));
       }
@@ -227,34 +226,11 @@ void Simulation::Event(const std::string& vehicle, const std::string& event, con
 }
 
 void Simulation::Event(const std::string& vehicle, const std::string& event, const std::string& detail, double t_s) {
-  if (!event_sink_) return;
-  if (deferring_) {
-    deferred_[t_vehicle].push_back(EventRecord{t_s, vehicle, event, detail});
-  } else {
-    event_sink_(EventRecord{t_s, vehicle, event, detail});
-  }
-}
-
-void Simulation::FlushEvents() {
-  deferring_ = false;
-  for (auto& held : deferred_) {
-    for (const auto& e : held) event_sink_(e);
-    held.clear();
-  }
+  events_.Emit(t_s, vehicle, event, detail);
 }
 
 void Simulation::ForEachVehicle(const std::function<void(int)>& f, bool parallel) {
-  const int n = static_cast<int>(vehicles_.size());
-  if (!parallel || pool_->size() == 1) {
-    for (int i = 0; i < n; ++i) f(i);  // events go out as they happen, in this same order
-    return;
-  }
-  deferring_ = true;
-  pool_->ForEach(n, [&f](int i) {
-    t_vehicle = i;
-    f(i);
-  });
-  FlushEvents();
+  events_.ForEach(parallel ? pool_.get() : nullptr, static_cast<int>(vehicles_.size()), f);
 }
 
 void Simulation::TacticTick() {
@@ -277,23 +253,23 @@ void Simulation::TacticTick() {
     }
     return;
   }
-  deferring_ = true;
+  events_.Hold();
   observations_.resize(n);
   commands_.resize(n);
   for (int i = 0; i < n; ++i) {
-    t_vehicle = i;
+    EventBus::SetSlot(i);
     if (flying_[i]) observations_[i] = MakeObservation(i, true);
   }
   pool_->ForEach(n, [this](int i) {
     if (flying_[i]) commands_[i] = vehicles_[i].tactic->Step(observations_[i]);
   });
   for (int i = 0; i < n; ++i) {
-    t_vehicle = i;
+    EventBus::SetSlot(i);
     if (flying_[i]) ApplyCommand(i, std::move(commands_[i]));
     commands_[i] = Command{};
     observations_[i] = Observation{};
   }
-  FlushEvents();
+  events_.Flush();
 }
 
 void Simulation::ApplyCommand(int i, Command cmd) {
@@ -319,7 +295,7 @@ void Simulation::ApplyCommand(int i, Command cmd) {
     m.sender = i;
     m.sent_time_s = t;
     comms_->Broadcast(m, t, positions_, flying_);
-    if (event_sink_) Event(v.name, "packet_sent", m.summary);
+    if (events_.active()) Event(v.name, "packet_sent", m.summary);
   }
 }
 
@@ -436,26 +412,48 @@ void Simulation::AfterPhysics(int i, double t) {
   }
 }
 
-std::vector<LogColumn> Simulation::LogColumns() const {
-  std::vector<LogColumn> c{{"t_s"}};
-  for (const auto& v : vehicles_) {
-    for (const char* k : {"x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "roll_rad", "pitch_rad",
-                          "yaw_rad", "xd_m", "yd_m", "zd_m", "yawd_rad", "motor0", "motor1", "motor2", "motor3"}) {
-      c.push_back({v.name + "." + k});
-    }
-    c.push_back({v.name + ".mode", true});
-    c.push_back({v.name + ".crashed"});
-    for (const char* k : kReportColumns) c.push_back({v.name + "." + k});
-    for (const auto& d : v.diag_names) c.push_back({v.name + "." + d});
+void Simulation::DeclareLog() {
+  log_.Number("t_s", [this] { return time_s(); });
+  for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
+    const VehicleRuntime& v = vehicles_[i];
+    const std::string p = v.name + ".";
+    const char* axes[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) log_.Number(p + axes[k] + "_m", [&v, k] { return v.truth.position_m[k]; });
+    for (int k = 0; k < 3; ++k) log_.Number(p + "v" + axes[k] + "_mps", [&v, k] { return v.truth.velocity_mps[k]; });
+    const char* angles[] = {"roll_rad", "pitch_rad", "yaw_rad"};
+    for (int k = 0; k < 3; ++k) log_.Number(p + angles[k], [&v, k] { return RollPitchYaw(v.truth.attitude)[k]; });
+    for (int k = 0; k < 3; ++k) log_.Number(p + axes[k] + "d_m", [&v, k] { return v.setpoint.position_m[k]; });
+    log_.Number(p + "yawd_rad", [&v] { return v.setpoint.yaw_rad; });
+    for (int r = 0; r < 4; ++r) log_.Number(p + "motor" + std::to_string(r), [this, i, r] { return worlds_->ctrl(i, r); });
+    log_.Text(p + "mode", [&v] { return v.mode; });
+    log_.Number(p + "crashed", [&v] { return v.crashed ? 1.0 : 0.0; });
+    // The tactic report: kReportColumns (src/tactic/report.h), NaN where it says nothing.
+    auto circle = [&v](double ReferenceCircle::*field) {
+      const auto& c = v.report.circle;
+      return c && c->encircling ? (*c).*field : kNaN;
+    };
+    const std::function<double()> report[] = {
+        [circle] { return circle(&ReferenceCircle::radius_m); },
+        [circle] { return circle(&ReferenceCircle::omega_radps); },
+        [&v] { return v.report.slot ? v.report.slot->offset_m.x() : kNaN; },
+        [&v] { return v.report.slot ? v.report.slot->offset_m.y() : kNaN; },
+        [&v] { return v.report.reference_speed_mps; }};
+    static_assert(std::size(report) == std::size(kReportColumns));
+    for (size_t k = 0; k < std::size(report); ++k) log_.Number(p + kReportColumns[k], report[k]);
+    for (size_t d = 0; d < v.diag_names.size(); ++d) log_.Number(p + v.diag_names[d], [&v, d] { return v.diagnostics[d]; });
   }
   if (has_target()) {
-    for (const char* k : {"x_m", "y_m", "z_m"}) c.push_back({std::string("target.") + k});
+    for (int k = 0; k < 3; ++k) {
+      log_.Number(std::string("target.") + "xyz"[k] + "_m", [this, k] { return target_position()[k]; });
+    }
   }
   // The safety layer's setpoint change (flown - tactic's), zero when it does not act.
   for (const auto& v : vehicles_) {
-    for (const char* k : {"safety_dx_m", "safety_dy_m"}) c.push_back({v.name + "." + k});
+    for (int k = 0; k < 2; ++k) {
+      log_.Number(v.name + ".safety_d" + "xy"[k] + "_m",
+                  [&v, k] { return v.flown_setpoint.position_m[k] - v.setpoint.position_m[k]; });
+    }
   }
-  return c;
 }
 
 std::vector<GradedVehicle> Simulation::GradedVehicles() const {
@@ -472,43 +470,7 @@ TargetTruth Simulation::TrueTarget() const {
 
 void Simulation::LogTick() {
   metrics_->OnTick(time_s(), GradedVehicles(), TrueTarget());
-  if (sinks_.empty()) return;
-  if (!header_written_) {
-    const auto cols = LogColumns();
-    for (auto* s : sinks_) s->Header(cols);
-    header_written_ = true;
-  }
-  std::vector<double> row{time_s()};
-  std::vector<std::string> texts;
-  for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
-    const VehicleRuntime& v = vehicles_[i];
-    const Eigen::Vector3d rpy = RollPitchYaw(v.truth.attitude);
-    for (int k = 0; k < 3; ++k) row.push_back(v.truth.position_m[k]);
-    for (int k = 0; k < 3; ++k) row.push_back(v.truth.velocity_mps[k]);
-    for (int k = 0; k < 3; ++k) row.push_back(rpy[k]);
-    for (int k = 0; k < 3; ++k) row.push_back(v.setpoint.position_m[k]);
-    row.push_back(v.setpoint.yaw_rad);
-    for (int r = 0; r < 4; ++r) row.push_back(worlds_->ctrl(i, r));
-    texts.push_back(v.mode);
-    row.push_back(v.crashed ? 1.0 : 0.0);
-    // kReportColumns (src/tactic/report.h), in its order.
-    const auto& circle = v.report.circle;
-    const bool on_circle = circle && circle->encircling;
-    row.push_back(on_circle ? circle->radius_m : kNaN);
-    row.push_back(on_circle ? circle->omega_radps : kNaN);
-    row.push_back(v.report.slot ? v.report.slot->offset_m.x() : kNaN);
-    row.push_back(v.report.slot ? v.report.slot->offset_m.y() : kNaN);
-    row.push_back(v.report.reference_speed_mps);
-    for (double d : v.diagnostics) row.push_back(d);
-  }
-  if (has_target()) {
-    const Eigen::Vector3d tp = target_position();
-    for (int k = 0; k < 3; ++k) row.push_back(tp[k]);
-  }
-  for (const auto& v : vehicles_) {
-    for (int k = 0; k < 2; ++k) row.push_back(v.flown_setpoint.position_m[k] - v.setpoint.position_m[k]);
-  }
-  for (auto* s : sinks_) s->Row(row, texts);
+  log_.Write();
 }
 
 void Simulation::DeclareSchedule() {
@@ -584,9 +546,10 @@ void Simulation::ApplyWrenches() {
 void Simulation::StepPhysics() {
   // Events of the step are held: those of the worlds' steps (at t) go out before those after
   // them (at t + dt), in vehicle order each, as from one shared world's two passes.
-  deferring_ = static_cast<bool>(event_sink_);
+  const bool hold = events_.active();
+  if (hold) events_.Hold();
   worlds_->Step(step_hooks_, parallel_team_ && pool_->size() > 1 ? pool_.get() : nullptr);
-  if (deferring_) FlushEvents();
+  if (hold) events_.Flush();
   ++step_;
 }
 

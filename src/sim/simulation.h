@@ -23,8 +23,10 @@
 #include "src/sensing/comms.h"
 #include "src/estimation/vehicle_sensing.h"
 #include "src/sim/compose.h"
+#include "src/sim/event_bus.h"
 #include "src/sim/log.h"
 #include "src/sim/physics_worlds.h"
+#include "src/sim/run_log.h"
 #include "src/sim/schedule.h"
 #include "src/sim/thread_pool.h"
 #include "src/vehicle/binding.h"
@@ -94,11 +96,6 @@ class Simulation;
 // Called after every physics step (video recorders, custom probes). Must not modify the sim.
 using StepObserver = std::function<void(const Simulation&)>;
 
-struct EventRecord {
-  double t_s;
-  std::string vehicle, event, detail;
-};
-
 // Builds a tactic by registered name (controllers/registry.h's MakeTactic); injected so the core
 // library does not depend on the plug-ins.
 using TacticMaker = std::function<std::unique_ptr<Tactic>(const std::string& name,
@@ -110,11 +107,11 @@ class Simulation {
   Simulation(const Scenario& scenario, const TacticMaker& make_tactic);
   ~Simulation();
 
-  void AddLogSink(LogSink* sink) { sinks_.push_back(sink); }
+  void AddLogSink(LogSink* sink) { log_.AddSink(sink); }
   void AddObserver(StepObserver obs) { observers_.push_back(std::move(obs)); }
   void SetWrenchSource(std::unique_ptr<WrenchSource> src);
   // Receives every event (mode switches, packets, crashes, faults) as it happens.
-  void SetEventSink(std::function<void(const EventRecord&)> sink) { event_sink_ = std::move(sink); }
+  void SetEventSink(std::function<void(const EventRecord&)> sink) { events_.SetSink(std::move(sink)); }
   // Progress callback, called about once per simulated second.
   void SetProgress(std::function<void(double t_s, double duration_s)> p) { progress_ = std::move(p); }
 
@@ -152,13 +149,15 @@ class Simulation {
   MetricsAccumulator& mutable_metrics() { return *metrics_; }
   CommsStats comms_stats() const { return comms_->stats(); }
   double tactic_start_s() const { return scenario_.takeoff_s; }
-  std::vector<LogColumn> LogColumns() const;
+  // log.csv's columns (DeclareLog: each declared once, with its getter).
+  const std::vector<LogColumn>& LogColumns() const { return log_.columns(); }
   // Threads running the per-vehicle work (the scenario's `threads`; 0 there: the number of cores).
   int threads() const { return pool_->size(); }
 
  private:
   void Build(const TacticMaker& make_tactic);
   void DeclareSchedule();  // the one place the clocks and the step order are declared
+  void DeclareLog();       // the one place log.csv's columns are declared, with their getters
   void ApplyWrenches();    // the wrench sources' sum -> the worlds
   void StepPhysics();      // the worlds' step (events held), then the clock advances
   Observation MakeObservation(int i, bool with_inbox);
@@ -178,9 +177,8 @@ class Simulation {
   void Event(const std::string& vehicle, const std::string& event, const std::string& detail, double t_s);
   // f(i) for every vehicle on the pool (src/sim/thread_pool.h); f writes only vehicle i's state.
   // Events raised meanwhile are held per vehicle and then emitted in vehicle order, as a serial
-  // loop would have emitted them.
+  // loop would have emitted them (EventBus::ForEach).
   void ForEachVehicle(const std::function<void(int)>& f, bool parallel = true);
-  void FlushEvents();
   // Safety layer (src/sim/simulation_safety.cc).
   void SafetyBuild();
   const PositionSetpoint& SafeSetpoint(int i, bool tactic_phase);
@@ -200,12 +198,11 @@ class Simulation {
   std::unique_ptr<CommsChannel> comms_;
   std::unique_ptr<WrenchSource> wrench_source_;
   std::unique_ptr<MetricsAccumulator> metrics_;
-  std::vector<LogSink*> sinks_;
+  RunLog log_;
   std::vector<StepObserver> observers_;
-  std::function<void(const EventRecord&)> event_sink_;
+  EventBus events_;
   std::function<void(double, double)> progress_;
   std::vector<Eigen::Vector3d> force_, torque_;
-  bool header_written_ = false;
   const std::atomic<int>* stop_flag_ = nullptr;
   bool stopped_early_ = false;
   std::unique_ptr<CommsChannel> safety_comms_;  // same radio model, its own loss stream
@@ -215,8 +212,6 @@ class Simulation {
   std::vector<std::string> safety_names_;
   std::vector<char> safety_gone_;  // crashed or removed: forgotten by every table
   std::unique_ptr<ThreadPool> pool_;
-  bool deferring_ = false;                        // events go to deferred_ (parallel phases)
-  std::vector<std::vector<EventRecord>> deferred_;  // per vehicle, twice (Step)
   double cos_crash_tilt_ = -1.0;                  // below it the tilt test is evaluated exactly
   bool parallel_team_ = false;                    // team large enough to share its work on the pool
   std::vector<Eigen::Vector3d> positions_;        // TacticTick scratch: true positions
