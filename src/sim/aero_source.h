@@ -8,7 +8,7 @@
 
 #include "src/aero/aero_model.h"
 #include "src/io/scenario.h"
-#include "src/sim/simulation.h"
+#include "src/sim/wrench_source.h"
 
 namespace tacsim {
 

@@ -142,7 +142,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   SafetyBuild();
   pool_ = std::make_unique<ThreadPool>(scenario_.threads);
   parallel_team_ = n >= kParallelTeamMin;
-  SetWrenchSource(MakeAeroWrenchSource(scenario_));  // nullptr without an `aero:` section
+  if (auto aero = MakeAeroWrenchSource(scenario_)) AddWrenchSource(std::move(aero));  // with an `aero:` section
   events_.SetSlots(2 * n);  // per vehicle; a second set for what follows the worlds' step (StepPhysics)
   // acos is decreasing: up.z above cos(crash tilt) by a margin means a tilt below it.
   cos_crash_tilt_ = std::cos(scenario_.crash_tilt_rad) + 1e-6;
@@ -178,15 +178,14 @@ void Simulation::Build(const TacticMaker& make_tactic) {
 
 Simulation::~Simulation() = default;
 
-void Simulation::SetWrenchSource(std::unique_ptr<WrenchSource> src) {
-  wrench_source_ = std::move(src);
-  if (!wrench_source_) return;
+void Simulation::AddWrenchSource(std::unique_ptr<WrenchSource> src) {
   if (parallel_team_ && pool_->size() > 1) {
     ThreadPool* pool = pool_.get();
-    wrench_source_->SetParallel([pool](int n, const std::function<void(int)>& f) { pool->ForEach(n, f); });
+    src->SetParallel([pool](int n, const std::function<void(int)>& f) { pool->ForEach(n, f); });
   } else {
-    wrench_source_->SetParallel(nullptr);
+    src->SetParallel(nullptr);
   }
+  wrench_sources_.push_back(std::move(src));
 }
 
 Eigen::Vector3d Simulation::target_position() const {
@@ -531,12 +530,12 @@ void Simulation::DeclareSchedule() {
 
 void Simulation::ApplyWrenches() {
   worlds_->ClearWrenches();
-  if (!wrench_source_) return;
+  if (wrench_sources_.empty()) return;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     force_[i].setZero();
     torque_[i].setZero();
   }
-  wrench_source_->Apply(time_s(), dt_, vehicles_, &force_, &torque_);
+  for (const auto& source : wrench_sources_) source->Apply(time_s(), dt_, vehicles_, &force_, &torque_);
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     if (!force_[i].allFinite() || !torque_[i].allFinite()) continue;  // never inject NaN
     worlds_->SetWrench(static_cast<int>(i), force_[i], torque_[i]);

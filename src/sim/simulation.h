@@ -29,68 +29,12 @@
 #include "src/sim/run_log.h"
 #include "src/sim/schedule.h"
 #include "src/sim/thread_pool.h"
+#include "src/sim/vehicle_runtime.h"
+#include "src/sim/wrench_source.h"
 #include "src/vehicle/binding.h"
 #include "src/vehicle/qball_controller.h"
 
 namespace tacsim {
-
-// Per-vehicle runtime view (read-only for observers).
-struct VehicleRuntime {
-  std::string name;
-  // Ids in the composed scene (model(), data()): what renders, and what MuJoCo's tools load.
-  int body_id = -1;
-  int qpos_adr = -1, qvel_adr = -1;
-  int actuator_ids[4] = {-1, -1, -1, -1};
-  int site_ids[4] = {-1, -1, -1, -1};
-  int cage_geom = -1;
-  // Where its physics runs (the scenario's physics_worlds): its own MuJoCo world, or the composed
-  // scene shared with the team, in which case these are model() and data() and world_ids are
-  // the ids above. Owned by the PhysicsWorlds (src/sim/physics_worlds.h).
-  mjModel* world_model = nullptr;
-  mjData* world_data = nullptr;
-  VehicleBinding world_ids;
-  VehicleParams params;
-  std::unique_ptr<QballController> controller;
-  std::unique_ptr<VehicleSensing> mocap;  // mocap + IMU + onboard estimator
-  std::unique_ptr<Tactic> tactic;
-  std::vector<std::string> diag_names;
-  std::vector<double> diagnostics;        // last tactic diagnostics (NaN before the first)
-  TacticReport report;                    // last tactic report (empty before the first)
-  RigidBodyState truth, estimate;
-  PositionSetpoint setpoint;              // what the PID tracks now
-  std::string mode = "takeoff";
-  bool airborne = false, crashed = false, alive = true;
-  double crash_time_s = -1.0;
-  double start_z_m = 0.0;                 // COM height at t = 0 (take-off ramp start) [m]
-  bool motor_failed[4] = {false, false, false, false};
-  std::vector<FaultConfig> faults;        // pending, sorted by time
-  long setpoint_rejections = 0;           // non-finite tactic outputs held
-  // Safety layer (src/safety): nullptr filter = opted out or layer off.
-  std::unique_ptr<SafetyFilter> safety;
-  std::unique_ptr<NeighbourTable> known;  // newest predictions received from the others
-  PositionSetpoint flown_setpoint;        // = setpoint unless the layer deflected it
-  bool deflected = false;                 // the layer changed the setpoint at the last tick
-  double last_deflected_s = -1e9;         // when it last did [s]
-  bool in_intervention = false;           // an intervention episode is open
-  long safety_interventions = 0;
-};
-
-// External wrenches (world frame force/torque about each vehicle's COM), e.g. src/aero.
-class WrenchSource {
- public:
-  virtual ~WrenchSource() = default;
-  // Adds to force/torque (one entry per vehicle, pre-zeroed by the runner). Each vehicle's
-  // physics state is in its world_data, indexed by its world_ids.
-  virtual void Apply(double t_s, double dt_s, const std::vector<VehicleRuntime>& vehicles,
-                     std::vector<Eigen::Vector3d>* force_n, std::vector<Eigen::Vector3d>* torque_nm) = 0;
-  // The runner's way to run f(i) for i in [0, n) on its thread pool (unset: serially). A source
-  // may use it for per-vehicle work that writes only vehicle i's results.
-  using ParallelFor = std::function<void(int n, const std::function<void(int)>& f)>;
-  void SetParallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
-
- protected:
-  ParallelFor parallel_;
-};
 
 class Simulation;
 // Called after every physics step (video recorders, custom probes). Must not modify the sim.
@@ -109,7 +53,9 @@ class Simulation {
 
   void AddLogSink(LogSink* sink) { log_.AddSink(sink); }
   void AddObserver(StepObserver obs) { observers_.push_back(std::move(obs)); }
-  void SetWrenchSource(std::unique_ptr<WrenchSource> src);
+  // Adds an external wrench source (src/sim/wrench_source.h); each step the sources' wrenches are
+  // summed, in the order they were added. The scenario's `aero:` section adds the first.
+  void AddWrenchSource(std::unique_ptr<WrenchSource> src);
   // Receives every event (mode switches, packets, crashes, faults) as it happens.
   void SetEventSink(std::function<void(const EventRecord&)> sink) { events_.SetSink(std::move(sink)); }
   // Progress callback, called about once per simulated second.
@@ -196,7 +142,7 @@ class Simulation {
   long steps_per_low_level_ = 5, steps_per_tactic_ = 500, steps_per_log_ = 50;
   std::vector<VehicleRuntime> vehicles_;
   std::unique_ptr<CommsChannel> comms_;
-  std::unique_ptr<WrenchSource> wrench_source_;
+  std::vector<std::unique_ptr<WrenchSource>> wrench_sources_;
   std::unique_ptr<MetricsAccumulator> metrics_;
   RunLog log_;
   std::vector<StepObserver> observers_;

@@ -5,6 +5,7 @@
 // nothing at all with every effect off. Then the whole model through the runner against the
 // model evaluated independently, each wrench on the right body.
 #include "src/sim/aero_source.h"
+#include "src/sim/simulation.h"
 
 #include <gtest/gtest.h>
 

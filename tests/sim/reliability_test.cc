@@ -353,6 +353,42 @@ TEST(FaultTest, VehicleFailingMidMissionFallsAndIsReported) {
   }
 }
 
+// Several wrench sources at once: their wrenches add. Two sources pushing uav1 along x and y
+// fly the same log, bit for bit, as one source pushing along both; one of them alone does not.
+class ConstantForce : public WrenchSource {
+ public:
+  explicit ConstantForce(Eigen::Vector3d f) : f_(std::move(f)) {}
+  void Apply(double, double, const std::vector<VehicleRuntime>&, std::vector<Eigen::Vector3d>* force_n,
+             std::vector<Eigen::Vector3d>*) override {
+    (*force_n)[0] += f_;
+  }
+
+ private:
+  Eigen::Vector3d f_;
+};
+
+TEST(WrenchSources, SeveralActiveAtOnceAddUp) {
+  auto fly = [](const std::vector<Eigen::Vector3d>& forces) {
+    Simulation sim(Load(kTwoProbes), MakeTestTactic);
+    for (const auto& f : forces) sim.AddWrenchSource(std::make_unique<ConstantForce>(f));
+    MemoryLog log;
+    sim.AddLogSink(&log);
+    sim.Run(4.0);
+    return std::vector<std::vector<double>>{log.Column("uav1.x_m"), log.Column("uav1.y_m")};
+  };
+  const auto both = fly({Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(0, 0.3, 0)});
+  const auto sum = fly({Eigen::Vector3d(0.5, 0.3, 0)});
+  const auto x_only = fly({Eigen::Vector3d(0.5, 0, 0)});
+  const auto none = fly({});
+  EXPECT_EQ(both, sum);
+  double dy = 0.0;
+  for (size_t r = 0; r < both[1].size(); ++r) dy = std::max(dy, std::abs(both[1][r] - x_only[1][r]));
+  EXPECT_GT(dy, 1e-3);  // the second source acted
+  double dx = 0.0;
+  for (size_t r = 0; r < both[0].size(); ++r) dx = std::max(dx, std::abs(both[0][r] - none[0][r]));
+  EXPECT_GT(dx, 1e-3);  // and so did the first
+}
+
 // A vehicle whose state goes non-finite or is driven beyond MuJoCo's limits (mjMAXVAL: MuJoCo
 // then resets the whole mjData) is reported crashed, "non-finite state", at that step; its motors
 // are 0 from the next low-level tick, no NaN reaches any motor column, and the other vehicle
@@ -382,7 +418,7 @@ TEST(CrashTest, NonFiniteStateCrashesThatVehicleOnlyAndNoNaNReachesTheMotors) {
   for (const bool nan_state : {false, true}) {
     SCOPED_TRACE(nan_state ? "NaN velocity" : "absurd force");
     Simulation sim(Load(kTwoProbes, {"duration_s=7"}), MakeTestTactic);
-    sim.SetWrenchSource(std::make_unique<InjectingSource>(nan_state));
+    sim.AddWrenchSource(std::make_unique<InjectingSource>(nan_state));
     MemoryLog log;
     sim.AddLogSink(&log);
     std::vector<EventRecord> crashes;
