@@ -22,8 +22,10 @@ EncircleConfig ReadEncircleConfig(YamlMap& params, const TacticContext& ctx) {
   }
   c.yaw_rad = params.Number("yaw_rad", 0.0, Range::Closed(-std::numbers::pi, std::numbers::pi));
   c.plant = ctx.plant;
-  if (params.Has("plant_model")) {
-    std::filesystem::path p = params.String("plant_model", std::nullopt);
+  // Optional (read only when given, so `tacsim tactics` lists it as optional: default "", the
+  // vehicle's plant model, TacticContext::plant).
+  std::filesystem::path p = params.Has("plant_model") ? params.String("plant_model", "") : "";
+  if (!p.empty()) {
     if (p.is_relative()) {
       const auto rel = std::filesystem::path(params.file()).parent_path() / p;
       if (PathExists(rel)) p = rel;

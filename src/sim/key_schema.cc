@@ -83,7 +83,8 @@ std::string FormatKeyRecord(const KeyRecord& r, size_t path_width) {
     }
   }
   const bool section = r.kind == KeyRecord::Kind::kSection || r.kind == KeyRecord::Kind::kSectionList;
-  const std::string def = section ? "" : r.required ? "required" : r.default_text;
+  const bool empty_string = r.kind == KeyRecord::Kind::kString && r.default_text.empty();
+  const std::string def = section ? "" : r.required ? "required" : empty_string ? "\"\"" : r.default_text;
   char line[512];
   std::snprintf(line, sizeof(line), "  %-*s  %-8s %-6s %-18s %s", static_cast<int>(path_width), r.path.c_str(),
                 r.KindName().c_str(), r.Unit().empty() ? "-" : r.Unit().c_str(), def.c_str(), what.c_str());

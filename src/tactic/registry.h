@@ -19,13 +19,24 @@ namespace tacsim {
 // the caller through params.Finish(). Throws InputError on bad parameters.
 using TacticFactory = std::function<std::unique_ptr<Tactic>(const TacticContext&, YamlMap& params)>;
 
+// One registered tactic: what a registration function passes to TacticRegistrar::Add (the
+// built-ins' list in controllers/registry.cc, a plug-in's function of TACSIM_PLUGIN).
 struct TacticEntry {
+  // The scenario's `tactic.type`: unique across the built-ins and every loaded plug-in
+  // (required, non-empty).
   std::string name;
+  // One line, printed by `tacsim tactics` after the name (optional, may be empty).
   std::string summary;
+  // Builds one vehicle's tactic from its context and `tactic.params` (required); reads every
+  // parameter with the strict readers, throws InputError on a bad one (controllers/README.md).
   TacticFactory factory;
   // Valid parameter maps (YAML flow text) that together reach every key the factory reads, one
   // per branch (role: leader / follower, offset_m / formation, ...). DescribeTactic builds the
-  // tactic from each (`tacsim tactics`); the key-path test perturbs every key of each. Empty: "{}".
+  // tactic from each (`tacsim tactics` prints the keys read, with kind, unit, default and range);
+  // the key-path test perturbs every key of each. Optional: empty means the one example "{}",
+  // which is enough for a tactic without required parameters. A tactic with a required
+  // parameter must give at least one example that sets it, or `tacsim tactics` cannot build it
+  // and fails naming the tactic.
   std::vector<std::string> examples = {};
 };
 

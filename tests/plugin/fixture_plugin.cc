@@ -3,7 +3,13 @@
 //   2 duplicate: registers "hover", which the built-ins already have
 //   3 other ABI: its entry point reports plug-in ABI 999
 //   4 no entry point: a shared library that is not a tacsim plug-in
-// They use only what the headers define inline, so they load into any program.
+//   5 misbehave: tactics that break the rules from `at_s` on (a parameter, read with the
+//     tacsim binary's YamlMap: loaded only by the binary), one per way of breaking them
+// Kinds 1-4 use only what the headers define inline, so they load into any program.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
 #include "src/tactic/plugin.h"
 
 #if FIXTURE_KIND == 1 || FIXTURE_KIND == 2
@@ -41,6 +47,67 @@ extern "C" __attribute__((visibility("default"))) const tacsim::PluginInfo* tacs
   info.abi_version = 999;
   return &info;
 }
+#elif FIXTURE_KIND == 5
+namespace {
+enum class Misuse { kThrowStep, kThrowInner, kNanStep, kNanInner, kNanReport, kDiagnosticsLength };
+
+// Holds the start position at the cruise altitude with an inner loop, one diagnostic and a
+// reported (fixed-centre) circle; from at_s on it does the one thing its kind names.
+class Misbehave : public tacsim::Tactic {
+ public:
+  Misbehave(Misuse kind, const Eigen::Vector3d& p, double at_s) : kind_(kind), at_s_(at_s) { sp_.position_m = p; }
+  tacsim::Command Step(const tacsim::Observation& obs) override {
+    const bool now = obs.time_s >= at_s_;
+    if (now && kind_ == Misuse::kThrowStep) throw std::runtime_error("injected failure in Step()");
+    tacsim::Command c;
+    c.setpoint = sp_;
+    if (now && kind_ == Misuse::kNanStep) c.setpoint.position_m.x() = std::nan("");
+    c.mode = "hold";
+    c.diagnostics = {obs.estimate.position_m.z()};
+    if (now && kind_ == Misuse::kDiagnosticsLength) c.diagnostics.push_back(0.0);
+    tacsim::ReferenceCircle circle;
+    circle.centre = tacsim::ReferenceCircle::Centre::kPoint;
+    circle.centre_m = sp_.position_m.head<2>();
+    circle.radius_m = now && kind_ == Misuse::kNanReport ? std::nan("") : 1.0;
+    circle.omega_radps = 0.1;
+    circle.encircling = true;
+    c.report.circle = circle;
+    return c;
+  }
+  bool HasInnerLoop() const override { return true; }
+  tacsim::PositionSetpoint InnerStep(const tacsim::Observation& obs) override {
+    const bool now = obs.time_s >= at_s_;
+    if (now && kind_ == Misuse::kThrowInner) throw std::runtime_error("injected failure in InnerStep()");
+    tacsim::PositionSetpoint sp = sp_;
+    if (now && kind_ == Misuse::kNanInner) sp.position_m.y() = std::numeric_limits<double>::quiet_NaN();
+    return sp;
+  }
+  std::vector<std::string> DiagnosticNames() const override { return {"z_est_m"}; }
+
+ private:
+  Misuse kind_;
+  double at_s_;
+  tacsim::PositionSetpoint sp_;
+};
+
+void Register(tacsim::TacticRegistrar& r) {
+  const std::pair<const char*, Misuse> kinds[] = {
+      {"fixture_throw_step", Misuse::kThrowStep},   {"fixture_throw_inner", Misuse::kThrowInner},
+      {"fixture_nan_step", Misuse::kNanStep},       {"fixture_nan_inner", Misuse::kNanInner},
+      {"fixture_nan_report", Misuse::kNanReport},   {"fixture_bad_diagnostics", Misuse::kDiagnosticsLength}};
+  for (const auto& [name, kind] : kinds) {
+    r.Add({name, "breaks the tactic rules from at_s on",
+           [kind = kind](const tacsim::TacticContext& ctx, tacsim::YamlMap& params) -> std::unique_ptr<tacsim::Tactic> {
+             const double at_s = params.Number("at_s", 7.0, tacsim::Range::NonNegative());
+             const Eigen::Vector3d p(ctx.initial_position_m.x(), ctx.initial_position_m.y(), ctx.cruise_altitude_m);
+             return std::make_unique<Misbehave>(kind, p, at_s);
+           },
+           {"{at_s: 7}"}});
+  }
+}
+
+}  // namespace
+TACSIM_PLUGIN(Register)
 #else
 extern "C" __attribute__((visibility("default"))) int not_a_tacsim_plugin() { return 4; }
 #endif

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "controllers/registry.h"
 #include "src/io/log_table.h"
@@ -133,6 +134,79 @@ TEST(PluginCli, ErrorsExitWithCode2) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = Sh(bin + " run " + scene + " --out " + (dir / "out") + " --plugin " + Fixture("fixture_noentry"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+// The first line of `text` containing `needle` ("" if none).
+std::string LineWith(const std::string& text, const std::string& needle) {
+  const size_t at = text.find(needle);
+  if (at == std::string::npos) return "";
+  const size_t begin = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+  return text.substr(begin, text.find('\n', at) - begin);
+}
+
+std::string Tacsim() { return std::string(TACSIM_BINARY_DIR) + "/tools/tacsim"; }
+
+// `--plugin` takes one library per flag, before or after the subcommand, and repeats: the
+// scenario after it stays the scenario, a second library needs a second flag.
+TEST(PluginCli, PluginFlagTakesOneValueBeforeOrAfterTheSubcommand) {
+  TempDir dir("tacsim_plugin_flag");
+  std::ofstream(dir / "s.yaml") << "duration_s: 3\nflight: {takeoff_s: 2}\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_hold}}]\n";
+  const std::string good = Fixture("fixture_good"), more = Fixture("fixture_misbehave");
+  Shell r = Sh(Tacsim() + " run --plugin " + good + " " + (dir / "s.yaml") + " --out " + (dir / "a"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = Sh(Tacsim() + " --plugin " + good + " run " + (dir / "s.yaml") + " --out " + (dir / "b"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = Sh(Tacsim() + " run " + (dir / "s.yaml") + " --plugin " + good + " --plugin " + more + " --out " + (dir / "c"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // Two libraries after one flag: the second is not a library of --plugin.
+  r = Sh(Tacsim() + " tactics --plugin " + good + " " + more);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown tactic"), std::string::npos) << r.output;
+}
+
+// `tacsim tactics` and `tacsim keys` load the --plugin libraries (and `tactics --scenario` the
+// scenario's `plugins:`): a plug-in's tactic lists with its parameters and where it came from.
+TEST(PluginCli, TacticsListsPluginTacticsWithTheirParameters) {
+  const std::string lib = Fixture("fixture_misbehave");
+  for (const std::string& args : {" --plugin " + lib + " tactics fixture_nan_step",
+                                  " tactics --plugin " + lib + " fixture_nan_step",
+                                  " tactics fixture_nan_step --plugin " + lib}) {
+    const Shell r = Sh(Tacsim() + args);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("fixture_nan_step: breaks the tactic rules"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(plug-in " + fs::canonical(lib).string() + ")"), std::string::npos) << r.output;
+    const std::string at_s = LineWith(r.output, "  at_s ");
+    EXPECT_NE(at_s.find("number"), std::string::npos) << r.output;
+    EXPECT_NE(at_s.find(" 7 "), std::string::npos) << at_s;  // the default, then the range
+    EXPECT_NE(at_s.find(">= 0"), std::string::npos) << at_s;
+    EXPECT_EQ(r.output.find("hover:"), std::string::npos) << "NAME lists only that tactic: " << r.output;
+  }
+  Shell r = Sh(Tacsim() + " tactics fixture_nan_step");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown tactic 'fixture_nan_step'"), std::string::npos) << r.output;
+  TempDir dir("tacsim_plugin_tactics");
+  std::ofstream(dir / "s.yaml") << "duration_s: 10\nplugins: [" << lib << "]\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_nan_step}}]\n";
+  r = Sh(Tacsim() + " tactics --scenario " + (dir / "s.yaml") + " fixture_nan_step");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("at_s"), std::string::npos) << r.output;
+  r = Sh(Tacsim() + " --plugin " + lib + " keys");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("duration_s"), std::string::npos) << r.output;
+  r = Sh(Tacsim() + " keys --plugin " + Fixture("fixture_abi"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("built for another tacsim"), std::string::npos) << r.output;
+}
+
+// encircle_fl's plant_model is optional (the vehicle's model by default): not "required".
+TEST(PluginCli, TacticsListsOptionalPlantModelAsOptional) {
+  const Shell r = Sh(Tacsim() + " tactics encircle_fl");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string line = LineWith(r.output, "  plant_model ");
+  ASSERT_FALSE(line.empty()) << r.output;
+  EXPECT_EQ(line.find("required"), std::string::npos) << line;
+  EXPECT_NE(LineWith(r.output, "  radius_m ").find("required"), std::string::npos) << r.output;
 }
 
 // A sweep validates and flies a plug-in tactic: the sweep's --plugin reaches every job (jobs.txt

@@ -11,10 +11,13 @@
 int main(int argc, char** argv) {
   CLI::App app{"tacsim: multi-rotor tactics simulator (MuJoCo + Linear MPC)"};
   app.require_subcommand(1);
-  // Accepted before or after the subcommand: `tacsim run x.yaml --plugin lib.so`.
+  // Accepted before or after the subcommand: `tacsim run x.yaml --plugin lib.so`. One value per
+  // flag, so `tacsim run --plugin lib.so x.yaml` leaves the scenario to `run`; repeat the flag
+  // for more libraries.
   app.fallthrough();
   app.add_option("--plugin", tacsim::cli::PluginPaths(),
-                 "load a tactic plug-in library (shared object) before running (repeatable)");
+                 "load a tactic plug-in library (shared object) before running (repeatable: one per flag)")
+      ->allow_extra_args(false);
   tacsim::cli::AddRunCommand(app);
   tacsim::cli::AddComposeCommand(app);
   tacsim::cli::AddSweepCommand(app);

@@ -40,7 +40,10 @@ std::unique_ptr<tacsim::Tactic> MakeOrbit(const tacsim::TacticContext& ctx, tacs
 }
 
 void Register(tacsim::TacticRegistrar& r) {
-  r.Add({"example_orbit", "fly a circle around a fixed point (out-of-tree example)", MakeOrbit});
+  // name, summary, factory and the examples `tacsim tactics example_orbit` builds it from to
+  // list its parameters (one is enough: every key is read on the one path of the factory).
+  r.Add({"example_orbit", "fly a circle around a fixed point (out-of-tree example)", MakeOrbit,
+         {"{center_m: [0, 0], radius_m: 0.8, period_s: 30}"}});
 }
 
 }  // namespace example
