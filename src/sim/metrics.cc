@@ -228,6 +228,7 @@ std::string MetricsAccumulator::ToJson() const {
                           "speed_mean_ss_mps", "speed_err_ss_pct"}) {
       add(s, first, k, VehicleValue(static_cast<int>(i), k));
     }
+    for (const auto& [k, v] : v_[i].extra) add(s, first, k, v);
     o << s.str() << "\n    }" << (i + 1 < v_.size() ? "," : "") << "\n";
   }
   o << "  },\n  \"team\": {\n";

@@ -28,6 +28,8 @@
 //   failed and held the input), qp_iterations_mean (QP working-set changes per step, summed over
 //   the step's QPs), sqp_iterations_mean (QPs per step: 1 for an LMPC, the SQP iterations for an
 //   NMPC).
+// Per vehicle, from the runner's TacticGuard (src/sim/tactic_call.h), when non-zero:
+//   setpoint_rejections (non-finite setpoints held), invalid_reports (reports not graded).
 // A key is absent when nothing was graded for it.
 #ifndef TACSIM_SRC_SIM_METRICS_H_
 #define TACSIM_SRC_SIM_METRICS_H_
@@ -91,6 +93,8 @@ class MetricsAccumulator {
     wall_time_s_ = wall_time_s;
   }
   void AddExtra(const std::string& key, double value) { extra_[key] = value; }
+  // A vehicle's key after its graded ones (setpoint_rejections, invalid_reports).
+  void AddVehicleExtra(int vehicle, const std::string& key, double value) { v_[vehicle].extra[key] = value; }
 
   // Values (NaN when absent), for tests and tools.
   double VehicleValue(int vehicle, const std::string& key) const;
@@ -111,6 +115,7 @@ class MetricsAccumulator {
     bool crashed = false;
     double crash_time_s = std::numeric_limits<double>::quiet_NaN();
     double switch_time_s = std::numeric_limits<double>::quiet_NaN();
+    std::map<std::string, double> extra;
   };
   std::vector<std::string> names_;
   std::vector<VehicleAcc> v_;

@@ -82,12 +82,19 @@ bool PrepareOutputFolder(const std::string& out_dir) {
   return created;
 }
 
-// metrics.json with "interrupted" as the first key of its "run" section.
-std::string MarkInterrupted(std::string json, bool interrupted) {
+// metrics.json with "interrupted" as the first key of its "run" section, and after it "failed"
+// when a tactic stopped the run.
+std::string MarkInterrupted(std::string json, bool interrupted, const TacticFailure* failed) {
   const std::string run = "\"run\": {\n";
   const auto at = json.find(run);
   if (at != std::string::npos) {
-    json.insert(at + run.size(), std::string("    \"interrupted\": ") + (interrupted ? "true" : "false") + ",\n");
+    std::string mark = std::string("    \"interrupted\": ") + (interrupted ? "true" : "false") + ",\n";
+    if (failed) {
+      mark += "    \"failed\": {\"vehicle\": " + JsonString(failed->vehicle) + ", \"tactic\": " +
+              JsonString(failed->tactic) + ", \"time_s\": " + JsonNumber(failed->time_s) +
+              ", \"message\": " + JsonString(failed->message) + "},\n";
+    }
+    json.insert(at + run.size(), mark);
   }
   return json;
 }
@@ -138,7 +145,10 @@ RunResult RunToDirectory(const Scenario& scenario, const TacticMaker& make_tacti
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (tty) std::fprintf(stderr, "\n");
   RunResult r;
-  if (sim.stopped_early()) {
+  const TacticFailure* failed = sim.tactic_failure();
+  if (failed) {
+    r.failure = failed->Describe();
+  } else if (sim.stopped_early()) {
     r.interrupted_by = InterruptSignal();
     event_row({sim.time_s(), "", "interrupted", r.interrupted_by == SIGINT ? "SIGINT" : "SIGTERM"});
   }
@@ -149,7 +159,13 @@ RunResult RunToDirectory(const Scenario& scenario, const TacticMaker& make_tacti
     sim.mutable_metrics().AddExtra("packets_delivered", cs.delivered);
     sim.mutable_metrics().AddExtra("packets_lost", cs.lost);
   }
-  r.metrics_json = MarkInterrupted(sim.metrics().ToJson(), sim.stopped_early());
+  for (size_t i = 0; i < sim.vehicles().size(); ++i) {
+    const TacticGuard& g = sim.vehicles()[i].guard;  // absent when none
+    const int v = static_cast<int>(i);
+    if (g.setpoint_rejections() > 0) sim.mutable_metrics().AddVehicleExtra(v, "setpoint_rejections", g.setpoint_rejections());
+    if (g.invalid_reports() > 0) sim.mutable_metrics().AddVehicleExtra(v, "invalid_reports", g.invalid_reports());
+  }
+  r.metrics_json = MarkInterrupted(sim.metrics().ToJson(), sim.stopped_early() && !failed, failed);
   r.wall_time_s = wall;
   r.sim_time_s = sim.time_s();
   for (const auto& v : sim.vehicles()) r.any_crash |= v.crashed;

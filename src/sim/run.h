@@ -26,6 +26,7 @@ struct RunResult {
   double sim_time_s = 0.0;
   bool any_crash = false;
   int interrupted_by = 0;       // the signal that stopped the run early (0: it ran to the end)
+  std::string failure;          // the tactic failure that stopped it (TacticFailure::Describe), "" if none
 };
 
 // Builds the simulation (throws InputError on bad input before touching the output folder),
@@ -33,7 +34,11 @@ struct RunResult {
 // read-only or full file system, ...), runs it and writes the outputs. A SIGINT/SIGTERM
 // (src/sim/interrupt.h) stops the run at the next physics step: the outputs up to that time are
 // written as usual, metrics.json says "interrupted": true, events.csv ends with an "interrupted"
-// row, and interrupted_by names the signal. Throws std::runtime_error if the outputs cannot be
+// row, and interrupted_by names the signal. A tactic that fails (src/sim/tactic_call.h: it threw,
+// or returned diagnostics of another length) stops the run the same way: every output up to then
+// is written, events.csv has its `tactic_failed` row (vehicle, time, tactic, message), metrics.json
+// says "interrupted": false and "failed": {"vehicle", "tactic", "time_s", "message"}, and `failure`
+// describes it. A crash inside a tactic (SIGSEGV) cannot be caught: it ends the process. Throws std::runtime_error if the outputs cannot be
 // written (e.g. the disk fills): then none of this run's files is left, complete or temporary.
 RunResult RunToDirectory(const Scenario& scenario, const TacticMaker& make_tactic,
                          const RunOptions& options);

@@ -146,6 +146,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     params.Finish();
     v.diag_names = v.tactic->DiagnosticNames();
     v.diagnostics.assign(v.diag_names.size(), std::numeric_limits<double>::quiet_NaN());
+    v.guard = TacticGuard(cfg.name, cfg.tactic, v.diag_names.size(), n);
   }
   comms_ = std::make_unique<CommsChannel>(scenario_.comms, n, DeriveSeed(scenario_.seed, kCommsSeeds));
   std::vector<std::string> names;
@@ -453,8 +454,7 @@ void Simulation::TacticTick() {
   if (pool_->size() == 1 || !parallel_team_ || scenario_.comms.latency_s <= 1e-6) {
     for (int i = 0; i < n; ++i) {
       if (!flying_[i]) continue;
-      Observation obs = MakeObservation(i, true);
-      ApplyCommand(i, vehicles_[i].tactic->Step(obs));
+      ApplyCommand(i, vehicles_[i].guard.Step(*vehicles_[i].tactic, MakeObservation(i, true)));
     }
     return;
   }
@@ -466,27 +466,25 @@ void Simulation::TacticTick() {
     if (flying_[i]) observations_[i] = MakeObservation(i, true);
   }
   pool_->ForEach(n, [this](int i) {
-    if (flying_[i]) commands_[i] = vehicles_[i].tactic->Step(observations_[i]);
+    if (flying_[i]) commands_[i] = vehicles_[i].guard.Step(*vehicles_[i].tactic, observations_[i]);
   });
   for (int i = 0; i < n; ++i) {
     t_vehicle = i;
     if (flying_[i]) ApplyCommand(i, std::move(commands_[i]));
-    commands_[i] = Command{};
+    commands_[i].reset();
     observations_[i] = Observation{};
   }
   FlushEvents();
 }
 
-void Simulation::ApplyCommand(int i, Command cmd) {
+void Simulation::ApplyCommand(int i, std::optional<Command> result) {
   const double t = time_s();
   VehicleRuntime& v = vehicles_[i];
-  if (SetpointFinite(cmd.setpoint)) {
-    v.setpoint = cmd.setpoint;
-  } else {
-    ++v.setpoint_rejections;
-    Event(v.name, "setpoint_rejected", "non-finite tactic setpoint; holding the previous one");
-  }
-  if (cmd.diagnostics.size() == v.diagnostics.size()) v.diagnostics = cmd.diagnostics;
+  for (const TacticNote& n : v.guard.TakeNotes()) Event(v.name, n.event, n.detail);
+  if (!result) return;  // the tactic failed: the run stops (tactic_failure())
+  Command& cmd = *result;
+  if (SetpointFinite(cmd.setpoint)) v.setpoint = cmd.setpoint;  // else held (the guard counts it)
+  v.diagnostics = cmd.diagnostics;  // the guard checked the length
   if (!cmd.mode.empty() && cmd.mode != v.mode) {
     Event(v.name, "mode", v.mode + " -> " + cmd.mode);
     v.mode = cmd.mode;
@@ -528,12 +526,8 @@ void Simulation::LowLevelTick() {
       const bool climbing = v.setpoint.position_m.z() < scenario_.cruise_altitude_m;
       v.setpoint.velocity_ff_mps = Eigen::Vector3d(0, 0, climbing ? scenario_.climb_rate_mps : 0.0);
     } else if (v.tactic->HasInnerLoop()) {
-      const PositionSetpoint sp = v.tactic->InnerStep(MakeObservation(i, false));
-      if (SetpointFinite(sp)) {
-        v.setpoint = sp;
-      } else {
-        ++v.setpoint_rejections;
-      }
+      if (const auto sp = v.guard.Inner(*v.tactic, MakeObservation(i, false))) v.setpoint = *sp;
+      for (const TacticNote& n : v.guard.TakeNotes()) Event(v.name, n.event, n.detail);
     }
     v.controller->Update(v.estimate, SafeSetpoint(i, tactic_phase), dt_ll);
     const auto& u = v.controller->output().u;
@@ -926,12 +920,19 @@ void Simulation::Step() {
   for (const auto& o : observers_) o(*this);
 }
 
+const TacticFailure* Simulation::tactic_failure() const {
+  for (const auto& v : vehicles_) {
+    if (v.guard.failed()) return &*v.guard.failure();
+  }
+  return nullptr;
+}
+
 void Simulation::Run(double until_s) {
   const double end = until_s > 0.0 ? std::min(until_s, scenario_.duration_s) : scenario_.duration_s;
   const long last = std::lround(end / dt_);
   const long per_second = std::lround(1.0 / dt_);
   while (step_ < last) {
-    if (stop_flag_ && stop_flag_->load(std::memory_order_relaxed) != 0) {
+    if ((stop_flag_ && stop_flag_->load(std::memory_order_relaxed) != 0) || tactic_failure()) {
       stopped_early_ = true;
       if (step_ % steps_per_log_ != 0) LogTick();  // a last row at the time it stopped
       break;

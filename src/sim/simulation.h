@@ -29,6 +29,7 @@
 #include "src/sim/compose.h"
 #include "src/sim/contact_gate.h"
 #include "src/sim/log.h"
+#include "src/sim/tactic_call.h"
 #include "src/sim/thread_pool.h"
 #include "src/vehicle/binding.h"
 #include "src/vehicle/qball_controller.h"
@@ -65,7 +66,7 @@ struct VehicleRuntime {
   double start_z_m = 0.0;                 // COM height at t = 0 (take-off ramp start) [m]
   bool motor_failed[4] = {false, false, false, false};
   std::vector<FaultConfig> faults;        // pending, sorted by time
-  long setpoint_rejections = 0;           // non-finite tactic outputs held
+  TacticGuard guard;                      // calls the tactic: failures, rejections (src/sim/tactic_call.h)
   // Safety layer (src/safety): nullptr filter = opted out or layer off.
   std::unique_ptr<SafetyFilter> safety;
   std::unique_ptr<NeighbourTable> known;  // newest predictions received from the others
@@ -125,6 +126,9 @@ class Simulation {
   // final log row at that time; stopped_early() then says so.
   void SetStopFlag(const std::atomic<int>* flag) { stop_flag_ = flag; }
   bool stopped_early() const { return stopped_early_; }
+  // The first tactic that failed (src/sim/tactic_call.h), in vehicle order; Run() stops at the
+  // next physics step after it, as for the stop flag. nullptr: none.
+  const TacticFailure* tactic_failure() const;
   // Runs to the scenario's duration (or until `until_s` if smaller). Never throws from the loop.
   void Run(double until_s = -1.0);
   // One physics step.
@@ -162,7 +166,7 @@ class Simulation {
   void ReadTruth(VehicleRuntime& v);
   Observation MakeObservation(int i, bool with_inbox);
   void TacticTick();
-  void ApplyCommand(int i, Command cmd);  // a tactic's output: setpoint, events, packets
+  void ApplyCommand(int i, std::optional<Command> cmd);  // a tactic's output: setpoint, events, packets
   void LowLevelTick();
   void ApplyFaults();
   void Crash(int i, const std::string& why);  // once per vehicle: event, metrics, mode
@@ -255,7 +259,7 @@ class Simulation {
   std::vector<Eigen::Vector3d> positions_;        // TacticTick scratch: true positions
   std::vector<bool> flying_;                      // TacticTick scratch: alive and not crashed
   std::vector<Observation> observations_;         // TacticTick scratch (parallel path)
-  std::vector<Command> commands_;
+  std::vector<std::optional<Command>> commands_;
   std::vector<PredictedTrajectory> predictions_;  // SafetyTick scratch: what each broadcasts
   struct Cage {                                   // CheckCageOverlaps scratch
     const mjtNum* pos;

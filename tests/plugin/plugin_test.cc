@@ -209,6 +209,130 @@ TEST(PluginCli, TacticsListsOptionalPlantModelAsOptional) {
   EXPECT_NE(LineWith(r.output, "  radius_m ").find("required"), std::string::npos) << r.output;
 }
 
+// Runs one vehicle flying the misbehaving plug-in tactic `type` with `params` for duration_s (take-
+// off 5 s) into dir/out.
+Shell RunMisbehaving(const TempDir& dir, const std::string& type, const std::string& params, double duration_s) {
+  std::ofstream(dir / "s.yaml") << "duration_s: " << duration_s << "\nflight: {takeoff_s: 5}\n"
+                                << "vehicles:\n  - {name: q1, position_m: [0, 0, 0], tactic: {type: "
+                                << type << ", params: " << params << "}}\n";
+  return Sh(Tacsim() + " --plugin " + Fixture("fixture_misbehave") + " run " + (dir / "s.yaml") + " --out " +
+            (dir / "out"));
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Every output of a run is there, none under a temporary name.
+void ExpectCompleteOutputs(const std::string& out) {
+  for (const char* f : {"log.csv", "events.csv", "metrics.json", "run_info.json", "scene.xml"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  }
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  }
+}
+
+// The rows of events.csv with this event.
+std::vector<std::string> EventRows(const std::string& out, const std::string& event) {
+  std::ifstream in(out + "/events.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("," + event + ",") != std::string::npos) rows.push_back(line);
+  }
+  return rows;
+}
+
+// A tactic that throws in Step() or InnerStep() at 7 s stops the run like an interrupt: exit 1
+// with a message naming vehicle, tactic, time and the exception's message; every output up to
+// then written and committed (no .tmp), the log up to the step after it, an events.csv row and
+// metrics.json's "failed".
+TEST(PluginMisuse, ThrowInStepOrInnerStepKeepsTheOutputsAndNamesTheCulprit) {
+  for (const std::string where : {"Step", "InnerStep"}) {
+    SCOPED_TRACE(where);
+    TempDir dir("tacsim_plugin_throw");
+    const std::string type = where == "Step" ? "fixture_throw_step" : "fixture_throw_inner";
+    const Shell r = RunMisbehaving(dir, type, "{at_s: 7}", 12);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    const std::string what = "injected failure in " + where + "()";
+    for (const std::string& s : std::vector<std::string>{"vehicle q1", "tactic '" + type + "'", "t = 7.000 s", where + "() threw: " + what}) {
+      EXPECT_NE(r.output.find(s), std::string::npos) << s << " in: " << r.output;
+    }
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    const std::string out = dir / "out";
+    ExpectCompleteOutputs(out);
+    const auto rows = EventRows(out, "tactic_failed");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].rfind("7.000,q1,tactic_failed,", 0), 0u) << rows[0];
+    EXPECT_NE(rows[0].find(type), std::string::npos) << rows[0];
+    EXPECT_NE(rows[0].find(what), std::string::npos) << rows[0];
+    const std::string metrics = ReadText(out + "/metrics.json");
+    EXPECT_NE(metrics.find("\"interrupted\": false"), std::string::npos) << metrics;
+    EXPECT_NE(metrics.find("\"failed\": {\"vehicle\": \"q1\", \"tactic\": \"" + type + "\", \"time_s\": 7"),
+              std::string::npos) << metrics;
+    EXPECT_NE(metrics.find(what), std::string::npos) << metrics;
+    const LogTable log = LogTable::Load(out + "/log.csv");
+    const auto t = log.Column("t_s");
+    ASSERT_FALSE(t.empty());
+    EXPECT_GE(t.back(), 7.0);   // the log runs up to the failure ...
+    EXPECT_LE(t.back(), 7.002);  // ... and stops at the next physics step
+  }
+}
+
+// NaN setpoints from 7 s on (10 s run) are held and every one counted. From Step() each is an
+// event: the ticks at 7.0, 7.5, ... 9.5 s, 6. From InnerStep() the first is, naming InnerStep():
+// of 600 low-level ticks (7.000 .. 9.995 s at 200 Hz).
+TEST(PluginMisuse, NanSetpointIsHeldCountedAndAnEvent) {
+  struct Case {
+    const char* type;
+    size_t events;
+    int count;
+  };
+  for (const Case& c : {Case{"fixture_nan_step", 6, 6}, Case{"fixture_nan_inner", 1, 600}}) {
+    SCOPED_TRACE(c.type);
+    TempDir dir("tacsim_plugin_nan");
+    const Shell r = RunMisbehaving(dir, c.type, "{at_s: 7}", 10);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto rows = EventRows(dir / "out", "setpoint_rejected");
+    ASSERT_EQ(rows.size(), c.events);
+    EXPECT_EQ(rows[0].rfind("7.000,q1,setpoint_rejected,", 0), 0u) << rows[0];
+    EXPECT_EQ(rows[0].find("InnerStep()") != std::string::npos, c.events == 1) << rows[0];
+    const std::string metrics = ReadText(dir / "out/metrics.json");
+    EXPECT_NE(metrics.find("\"setpoint_rejections\": " + std::to_string(c.count) + "\n"), std::string::npos)
+        << metrics;
+  }
+}
+
+// A NaN report radius from 9 s on (steady state from 7.5 s): those ticks are not graded, the
+// first is an event, metrics.json counts them (9.0 and 9.5 s) and keeps the radius graded on the
+// ticks before.
+TEST(PluginMisuse, NanReportRadiusIsAnEventAndCountedAndKeepsTheMetrics) {
+  TempDir dir("tacsim_plugin_nan_report");
+  const Shell r = RunMisbehaving(dir, "fixture_nan_report", "{at_s: 9}", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = EventRows(dir / "out", "report_invalid");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].rfind("9.000,q1,report_invalid,circle radius_m", 0), 0u) << rows[0];
+  const std::string metrics = ReadText(dir / "out/metrics.json");
+  EXPECT_NE(metrics.find("\"invalid_reports\": 2"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"radius_err_ss_pct\""), std::string::npos) << metrics;
+}
+
+// Diagnostics of another length than DiagnosticNames() fail at the first tactic tick (5 s): exit
+// 1, the expected and the given length named, the outputs up to then kept.
+TEST(PluginMisuse, WrongDiagnosticsLengthFailsAtTheFirstTick) {
+  TempDir dir("tacsim_plugin_diagnostics");
+  const Shell r = RunMisbehaving(dir, "fixture_bad_diagnostics", "{at_s: 0}", 10);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  for (const char* s : {"vehicle q1", "tactic 'fixture_bad_diagnostics'", "t = 5.000 s",
+                        "Step() returned 2 diagnostics, DiagnosticNames() names 1"}) {
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << " in: " << r.output;
+  }
+  ExpectCompleteOutputs(dir / "out");
+  EXPECT_EQ(EventRows(dir / "out", "tactic_failed").size(), 1u);
+}
+
 // A sweep validates and flies a plug-in tactic: the sweep's --plugin reaches every job (jobs.txt
 // names it), every run flies the plug-in's tactic, and without the plug-in the sweep is refused
 // up front (exit 2) instead of failing job by job.

@@ -278,12 +278,16 @@ TEST(FaultTest, NaNFromATacticIsHeldAndNeverReachesTheMotors) {
                    MakeTestTactic);
     MemoryLog log;
     std::vector<std::string> events;
-    sim.SetEventSink([&](const EventRecord& e) { events.push_back(e.vehicle + ":" + e.event); });
+    long inner_events = 0;
+    sim.SetEventSink([&](const EventRecord& e) {
+      events.push_back(e.vehicle + ":" + e.event);
+      inner_events += e.detail.find("InnerStep()") != std::string::npos;
+    });
     sim.AddLogSink(&log);
     sim.Run();
     const auto& v = sim.vehicles()[0];
     EXPECT_FALSE(v.crashed);
-    EXPECT_GT(v.setpoint_rejections, 0);
+    EXPECT_GT(v.guard.setpoint_rejections(), 0);
     ExpectFinite(log, {"uav1", "uav2"}, kControlColumns);
     // The previous setpoint (home at cruise altitude) is held after the NaN starts.
     const auto t = log.Column("t_s");
@@ -294,8 +298,18 @@ TEST(FaultTest, NaNFromATacticIsHeldAndNeverReachesTheMotors) {
         EXPECT_DOUBLE_EQ(xd[i], 0.0);
       }
     }
+    // Every Step() rejection is an event; of InnerStep()'s (200 Hz), the first. All are counted.
+    const long n = std::count(events.begin(), events.end(), "uav1:setpoint_rejected");
     if (std::string(inner) == "false") {
-      EXPECT_NE(std::find(events.begin(), events.end(), "uav1:setpoint_rejected"), events.end());
+      EXPECT_EQ(n, v.guard.setpoint_rejections());
+      EXPECT_EQ(inner_events, 0);
+    } else {
+      EXPECT_EQ(inner_events, 1);
+      // Counted: the Step() ticks (4.0, 4.5, ... 5.5 s) and every low-level tick of 3.9 ..
+      // 5.995 s (420; 419 if 3900 x 1 ms rounds below 3.9).
+      EXPECT_EQ(n, 4 + 1);  // Step()'s four and InnerStep()'s first
+      EXPECT_GE(v.guard.setpoint_rejections(), 4 + 419);
+      EXPECT_LE(v.guard.setpoint_rejections(), 4 + 420);
     }
   }
 }

@@ -6,6 +6,7 @@
 #include "src/common/error.h"
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
+#include "src/sim/tactic_call.h"
 #include "tools/cli/commands.h"
 
 int main(int argc, char** argv) {
@@ -38,6 +39,9 @@ int main(int argc, char** argv) {
   } catch (const tacsim::Interrupted& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return e.ExitCode();
+  } catch (const tacsim::RunFailed& e) {  // a tactic failed; the outputs up to then are written
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
   } catch (const tacsim::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -59,6 +59,10 @@ void AddRunCommand(CLI::App& app) {
     const RunResult r = RunToDirectory(sc, MakeTactic, opt);
     std::fprintf(stderr, "%s: %.1f s simulated in %.2f s (%.1fx real time) -> %s\n", sc.name.c_str(),
                  r.sim_time_s, r.wall_time_s, r.sim_time_s / r.wall_time_s, args->out.c_str());
+    if (!r.failure.empty()) {
+      throw RunFailed(args->out + ": the run stopped: " + r.failure +
+                      "; outputs up to then are complete and marked \"failed\" in metrics.json");
+    }
     if (r.interrupted_by != 0) {
       throw Interrupted(r.interrupted_by, args->out + ": run interrupted at t = " + std::to_string(r.sim_time_s) +
                                               " s; outputs up to then are complete and marked \"interrupted\": true");
