@@ -53,6 +53,59 @@ if(TARGET plugin_test)
     add_dependencies(plugin_test fixture_${kind})
   endforeach()
   target_compile_definitions(plugin_test PRIVATE TACSIM_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+
+  # Stale plug-ins: fixture_good built against a copy of the interface headers with one change
+  # each and the same TACSIM_PLUGIN_ABI_VERSION, as a plug-in built against another tacsim whose
+  # headers changed without a new version. The loader must refuse each (plugin_test.cc).
+  #   padding: a bool in Command's padding after mpc_failed (no size, no other offset changes)
+  #   virtual: a new first virtual in Tactic (the vtable slots of the others move)
+  #   reorder: TacticContext's period_s and inner_period_s swapped (same types, same size)
+  file(GLOB_RECURSE interface_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.h")
+  # tacsim_stale_fixture(NAME FILE FROM TO [FILE FROM TO ...]): the edits in order.
+  function(tacsim_stale_fixture name)
+    set(dir "${CMAKE_CURRENT_BINARY_DIR}/stale_${name}")
+    foreach(h ${interface_headers})
+      file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}" "${h}")
+      configure_file("${h}" "${dir}/${rel}" COPYONLY)
+    endforeach()
+    math(EXPR last "${ARGC} - 1")
+    foreach(k RANGE 1 ${last} 3)
+      math(EXPR k1 "${k} + 1")
+      math(EXPR k2 "${k} + 2")
+      set(f "${ARGV${k}}")
+      file(READ "${dir}/${f}" text)
+      string(REPLACE "${ARGV${k1}}" "${ARGV${k2}}" edited "${text}")
+      if(edited STREQUAL text)
+        message(FATAL_ERROR "stale fixture ${name}: '${ARGV${k1}}' not found in ${f}")
+      endif()
+      file(WRITE "${dir}/${f}" "${edited}")
+    endforeach()
+    add_library(fixture_stale_${name} MODULE plugin/fixture_plugin.cc)
+    target_compile_definitions(fixture_stale_${name} PRIVATE FIXTURE_KIND=1)
+    target_include_directories(fixture_stale_${name} PRIVATE "${dir}")
+    target_link_libraries(fixture_stale_${name} PRIVATE Eigen3::Eigen yaml-cpp)
+    set_target_properties(fixture_stale_${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+    add_dependencies(plugin_test fixture_stale_${name})
+  endfunction()
+  # Each stale copy lists its change in abi_layout.h, as a consistent other version would.
+  tacsim_stale_fixture(padding
+    src/tactic/tactic.h "bool mpc_failed = false" "bool mpc_failed = false; bool stale_flag = false"
+    src/tactic/abi_layout.h ".Field(&Command::mpc_failed)" ".Field(&Command::mpc_failed).Field(&Command::stale_flag)")
+  tacsim_stale_fixture(virtual
+    src/tactic/tactic.h "virtual Command Step(" "virtual void Reset() {}\n  virtual Command Step("
+    src/tactic/abi_layout.h ".Virtual(&Tactic::Step)" ".Virtual(&Tactic::Reset).Virtual(&Tactic::Step)")
+  tacsim_stale_fixture(reorder
+    src/tactic/tactic.h "double period_s = 0.5" "STALE_SWAP"
+    src/tactic/tactic.h "double inner_period_s = 0.005" "double period_s = 0.5"
+    src/tactic/tactic.h "STALE_SWAP" "double inner_period_s = 0.005")
+  # The pre-C++11 std::string ABI: the misbehave kind calls the binary's YamlMap::Number, whose
+  # std::string argument then names a symbol the binary does not have.
+  add_library(fixture_old_string_abi MODULE plugin/fixture_plugin.cc)
+  target_compile_definitions(fixture_old_string_abi PRIVATE FIXTURE_KIND=5 _GLIBCXX_USE_CXX11_ABI=0)
+  target_include_directories(fixture_old_string_abi PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(fixture_old_string_abi PRIVATE Eigen3::Eigen yaml-cpp)
+  set_target_properties(fixture_old_string_abi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+  add_dependencies(plugin_test fixture_old_string_abi)
 endif()
 
 if(TACSIM_BUILD_BENCH)

@@ -388,6 +388,8 @@ Observation Simulation::MakeObservation(int i, bool with_inbox) {
   o.estimate = v.estimate;
   o.cruise_altitude_m = scenario_.cruise_altitude_m;
   o.tracked_setpoint = v.setpoint;
+  o.safety_override = v.deflected;
+  o.flown_setpoint = v.flown_setpoint;
   if (has_target()) {
     const Eigen::Vector3d tp = target_position();
     const Eigen::Vector2d d = (tp - v.truth.position_m).head<2>();

@@ -9,19 +9,68 @@
 namespace tacsim {
 namespace {
 
-std::string Describe(const PluginInfo& p) {
-  return "plug-in ABI " + std::to_string(p.abi_version) + ", C++ ABI " + std::to_string(p.cxx_abi) +
-         "/" + std::to_string(p.cxx11_string_abi) + ", sizes Observation " +
-         std::to_string(p.sizeof_observation) + " Command " + std::to_string(p.sizeof_command) +
-         " TacticContext " + std::to_string(p.sizeof_context) + " Message " +
-         std::to_string(p.sizeof_message) + " TacticEntry " + std::to_string(p.sizeof_entry);
+std::string StringAbi(int v) {
+  return v == 1 ? "the C++11 std::string ABI" : v == 0 ? "the pre-C++11 std::string ABI (_GLIBCXX_USE_CXX11_ABI=0)"
+                                                     : "no libstdc++ std::string ABI";
 }
 
-bool SameAbi(const PluginInfo& a, const PluginInfo& b) {
-  return a.abi_version == b.abi_version && a.cxx_abi == b.cxx_abi &&
-         a.cxx11_string_abi == b.cxx11_string_abi && a.sizeof_observation == b.sizeof_observation &&
-         a.sizeof_command == b.sizeof_command && a.sizeof_context == b.sizeof_context &&
-         a.sizeof_message == b.sizeof_message && a.sizeof_entry == b.sizeof_entry;
+// What differs between a plug-in's ABI (`p`) and the host's (`h`), "" if nothing. Only the first
+// three members are read unless the versions agree (PluginInfo's layout is that version's).
+std::string AbiDifference(const PluginInfo& p, const PluginInfo& h) {
+  if (p.abi_version != h.abi_version) {
+    return "plug-in ABI " + std::to_string(p.abi_version) + " (this tacsim has plug-in ABI " +
+           std::to_string(h.abi_version) + ")";
+  }
+  if (p.cxx11_string_abi != h.cxx11_string_abi) {
+    return "built with " + StringAbi(p.cxx11_string_abi) + "; this tacsim uses " + StringAbi(h.cxx11_string_abi);
+  }
+  if (p.cxx_abi != h.cxx_abi) {
+    return "C++ ABI " + std::to_string(p.cxx_abi) + " (this tacsim: " + std::to_string(h.cxx_abi) + ")";
+  }
+  std::string types;
+  for (int i = 0; i < h.layout_count; ++i) {
+    const abi::TypeLayout& mine = h.layouts[i];
+    const abi::TypeLayout* theirs = nullptr;
+    for (int k = 0; k < p.layout_count; ++k) {
+      if (std::string(p.layouts[k].name) == mine.name) theirs = &p.layouts[k];
+    }
+    if (theirs && theirs->hash == mine.hash && theirs->size == mine.size) continue;
+    types += (types.empty() ? "" : ", ") + std::string(mine.name);
+    if (!theirs) {
+      types += " (absent)";
+    } else if (theirs->size != mine.size) {
+      types += " (size " + std::to_string(theirs->size) + ", here " + std::to_string(mine.size) + ")";
+    }
+  }
+  for (int k = 0; k < p.layout_count; ++k) {
+    bool known = false;
+    for (int i = 0; i < h.layout_count; ++i) known = known || std::string(h.layouts[i].name) == p.layouts[k].name;
+    if (!known) types += (types.empty() ? "" : ", ") + std::string(p.layouts[k].name) + " (unknown here)";
+  }
+  if (types.empty()) return "";
+  return "plug-in ABI " + std::to_string(p.abi_version) +
+         " as here, but the layout of " + types +
+         " differs (its interface headers changed without a new plug-in ABI version)";
+}
+
+using Entry = const PluginInfo* (*)();
+
+// After RTLD_NOW failed on an undefined symbol: the plug-in's own ABI, read with lazy binding
+// (the entry point uses only inline code), when it differs from this tacsim's; else "".
+std::string LazyAbiDifference(const std::string& file) {
+  void* lazy = dlopen(file.c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (!lazy) return "";
+  std::string why;
+  if (auto entry = reinterpret_cast<Entry>(dlsym(lazy, TACSIM_PLUGIN_ENTRY_NAME))) {
+    const PluginInfo* info = entry();
+    const PluginInfo host = ThisPluginAbi(nullptr);
+    if (info && (info->abi_version != host.abi_version || info->cxx11_string_abi != host.cxx11_string_abi ||
+                 info->cxx_abi != host.cxx_abi)) {
+      why = AbiDifference(*info, host);
+    }
+  }
+  dlclose(lazy);
+  return why;
 }
 
 // Collects a plug-in's entries; they are registered only if the whole registration succeeded.
@@ -46,9 +95,15 @@ void LoadTacticPlugin(const std::string& path, const std::string& where) {
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* e = dlerror();
-    throw InputError(who + ": cannot load: " + (e ? e : "unknown dlopen error"));
+    const std::string error = e ? e : "unknown dlopen error";
+    if (error.find("undefined symbol") != std::string::npos) {
+      if (const std::string why = LazyAbiDifference(file); !why.empty()) {
+        throw InputError(who + ": built for another tacsim: " + why + " (" + error +
+                         "; rebuild the plug-in against this install)");
+      }
+    }
+    throw InputError(who + ": cannot load: " + error);
   }
-  using Entry = const PluginInfo* (*)();
   dlerror();
   auto entry = reinterpret_cast<Entry>(dlsym(handle, TACSIM_PLUGIN_ENTRY_NAME));
   if (!entry) {
@@ -58,11 +113,10 @@ void LoadTacticPlugin(const std::string& path, const std::string& where) {
   }
   const PluginInfo* info = entry();
   const PluginInfo host = ThisPluginAbi(nullptr);
-  if (!info || !SameAbi(*info, host)) {
-    const std::string theirs = info ? Describe(*info) : "no information";
+  const std::string difference = info ? AbiDifference(*info, host) : "its entry point returns no information";
+  if (!difference.empty()) {
     dlclose(handle);
-    throw InputError(who + ": built for another tacsim: " + theirs + "; this tacsim has " +
-                     Describe(host) + " (rebuild the plug-in against this install)");
+    throw InputError(who + ": built for another tacsim: " + difference + " (rebuild the plug-in against this install)");
   }
   if (!info->register_tactics) {
     dlclose(handle);

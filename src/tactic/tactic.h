@@ -1,7 +1,9 @@
 // The tactic interface of the core: what every tactic (built-in or plug-in) implements. A tactic is decentralized: one instance per vehicle, seeing only
 // what that vehicle could know (its own estimate, the target if sensed, messages that reached it).
 // Tactics are pure: no MuJoCo types, no I/O. Step() must never throw and never emit NaN; the
-// runner checks the command anyway and holds the previous setpoint if it is not finite.
+// runner checks anyway (src/sim/tactic_call.h). Every type here crosses the plug-in boundary: a
+// change is a new TACSIM_PLUGIN_ABI_VERSION, and new members and virtuals are listed in
+// src/tactic/abi_layout.h.
 #ifndef TACSIM_TACTIC_TACTIC_H_
 #define TACSIM_TACTIC_TACTIC_H_
 
@@ -32,6 +34,10 @@ struct Observation {
   std::vector<Message> inbox;          // messages delivered since the last Step()
   double cruise_altitude_m = 0.6;      // the scenario's flight altitude [m]
   PositionSetpoint tracked_setpoint;   // what the low-level controller tracks now
+  // The safety layer (src/safety) flew another setpoint than tracked_setpoint at the last
+  // low-level tick (it overrode the tactic's), and the one it flew (= tracked_setpoint if not).
+  bool safety_override = false;
+  PositionSetpoint flown_setpoint;
 };
 
 struct Command {

@@ -333,6 +333,43 @@ TEST(PluginMisuse, WrongDiagnosticsLengthFailsAtTheFirstTick) {
   EXPECT_EQ(EventRows(dir / "out", "tactic_failed").size(), 1u);
 }
 
+// Stale plug-ins (tests/CMakeLists.txt): fixture_good built against interface headers with one
+// change each and the same plug-in ABI version. Each is refused at load, exit 2, the message
+// naming the type whose layout differs; no output is written.
+TEST(PluginAbiCli, StalePluginsAreRefusedNamingTheChangedType) {
+  struct Case {
+    const char* fixture;
+    const char* type;
+  };
+  TempDir dir("tacsim_plugin_stale");
+  const std::string scene = std::string(TACSIM_SOURCE_DIR) + "/scenes/hover.yaml";
+  for (const Case& c : {Case{"fixture_stale_padding", "Command"}, Case{"fixture_stale_virtual", "Tactic"},
+                        Case{"fixture_stale_reorder", "TacticContext"}}) {
+    SCOPED_TRACE(c.fixture);
+    const Shell r = Sh(Tacsim() + " run " + scene + " --out " + (dir / "out") + " --plugin " + Fixture(c.fixture));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string(c.fixture) + ".so: built for another tacsim: plug-in ABI " +
+                            std::to_string(TACSIM_PLUGIN_ABI_VERSION) + " as here, but the layout of " + c.type),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("changed without a new plug-in ABI version"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+  // Each changed only its own type.
+  const Shell r = Sh(Tacsim() + " tactics --plugin " + Fixture("fixture_stale_padding"));
+  EXPECT_NE(r.output.find("the layout of Command differs"), std::string::npos) << r.output;
+}
+
+// A plug-in built with the pre-C++11 std::string ABI fails to resolve the binary's symbols; the
+// message says why (the string ABI), not only which symbol is missing.
+TEST(PluginAbiCli, OldStringAbiIsNamed) {
+  const Shell r = Sh(Tacsim() + " tactics --plugin " + Fixture("fixture_old_string_abi"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("built for another tacsim: built with the pre-C++11 std::string ABI "
+                          "(_GLIBCXX_USE_CXX11_ABI=0); this tacsim uses the C++11 std::string ABI"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("undefined symbol"), std::string::npos) << r.output;
+}
+
 // A sweep validates and flies a plug-in tactic: the sweep's --plugin reaches every job (jobs.txt
 // names it), every run flies the plug-in's tactic, and without the plug-in the sweep is refused
 // up front (exit 2) instead of failing job by job.
