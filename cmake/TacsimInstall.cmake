@@ -1,11 +1,17 @@
 # `cmake --install BUILD --prefix PREFIX` installs what an out-of-tree tactic needs:
 #   PREFIX/bin/tacsim                       the simulator (it exports the core's symbols)
+#   PREFIX/share/tacsim/models, scenes      the shipped data (vehicle and plant models, worlds,
+#                                           the thesis and example scenes), found by the binary
+#                                           relative to itself (src/common/paths.h DataDir)
 #   PREFIX/include/tacsim/src/**.h          the core's headers, included as "src/tactic/tactic.h"
 #   PREFIX/lib/cmake/tacsim/                the CMake package: find_package(tacsim) gives the
 #                                           target tacsim::core and tacsim_add_plugin()
 include(CMakePackageConfigHelpers)
 include(GNUInstallDirs)
 install(TARGETS tacsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# share/tacsim must stay ../share/tacsim of bin/ (DataDir looks there).
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/models" "${PROJECT_SOURCE_DIR}/scenes"
+        DESTINATION "${CMAKE_INSTALL_DATADIR}/tacsim")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/tacsim/src"
         FILES_MATCHING PATTERN "*.h")
 set(TACSIM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/tacsim")

@@ -12,6 +12,7 @@
 #include "controllers/hover/hover.h"
 #include "controllers/switching/switching.h"
 #include "controllers/waypoints/waypoints.h"
+#include "src/common/paths.h"
 #include "src/vehicle/plant_model.h"
 
 namespace tacsim {
@@ -40,7 +41,7 @@ const std::vector<TacticEntry>& BuiltinTactics() {
        "(thesis 3.2.2.3-3.2.2.4)",
        encircle::MakeEncircleFlTactic,
        {"{radius_m: 1, omega_radps: 0.1}",
-        "{radius_m: 1, omega_radps: 0.1, plant_model: " TACSIM_SOURCE_DIR "/models/plant_thesis.yaml}"}},
+        "{radius_m: 1, omega_radps: 0.1, plant_model: " + DataDir() + "/models/plant_thesis.yaml}"}},
       {"encircle_tsl",
        "dynamic encirclement: eight Taylor-series linearizations + LMPCs blended by angle "
        "(thesis 3.2.2.2)",
@@ -82,7 +83,7 @@ TacticContext DescribeContext() {
   ctx.self_index = 1;
   ctx.team_size = 3;
   ctx.vehicle_name = "uav2";
-  ctx.plant = LoadPlantModel(std::string(TACSIM_SOURCE_DIR) + "/models/plant_thesis.yaml");
+  ctx.plant = LoadPlantModel(DataDir() + "/models/plant_thesis.yaml");
   return ctx;
 }
 

@@ -1,5 +1,6 @@
 #include "src/common/paths.h"
 
+#include <cstdlib>
 #include <system_error>
 
 namespace tacsim {
@@ -20,6 +21,17 @@ std::string MissingReason(const fs::path& p) {
   if (fs::exists(p, ec) && !ec) return "";
   if (!ec || ec == std::errc::no_such_file_or_directory) return "not found";
   return ec.message();
+}
+
+std::string DataDir() {
+  if (const char* env = std::getenv("TACSIM_DATA_DIR"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path share = exe.parent_path().parent_path() / "share" / "tacsim";
+    if (IsDirectory(share / "models")) return share.string();
+  }
+  return TACSIM_SOURCE_DIR;
 }
 
 }  // namespace tacsim

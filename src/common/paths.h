@@ -19,4 +19,12 @@ bool IsDirectory(const std::filesystem::path& p) noexcept;
 // ("File name too long", "Permission denied", ...).
 std::string MissingReason(const std::filesystem::path& p);
 
+// Where tacsim's shipped data (models/, scenes/ with scenes/worlds/ and the thesis scenes) is:
+//   1. the environment variable TACSIM_DATA_DIR, when set and not empty;
+//   2. else PREFIX/share/tacsim, for a binary in PREFIX/bin (an install, `cmake --install`),
+//      found from the running executable's own path (/proc/self/exe), when it holds models/;
+//   3. else the source tree the binary was built from (a build tree).
+// Relative paths in a scenario that are not found next to the scenario file are looked up here.
+std::string DataDir();
+
 }  // namespace tacsim

@@ -46,9 +46,9 @@ Eigen::Vector3d TargetConfig::VelocityAt(double t_s) const {
 std::string ResolveDataPath(const std::string& path, const std::string& relative_to_file) {
   if (fs::path(path).is_absolute()) return path;
   const fs::path base = fs::path(relative_to_file).parent_path();
-  std::vector<fs::path> candidates = {base / path, fs::path(TACSIM_SOURCE_DIR) / path,
-                                      fs::path(TACSIM_SOURCE_DIR) / "scenes" / path,
-                                      fs::path(TACSIM_SOURCE_DIR) / "models" / path, fs::path(path)};
+  const fs::path data = DataDir();  // src/common/paths.h: installed share/tacsim or the source tree
+  std::vector<fs::path> candidates = {base / path, data / path, data / "scenes" / path, data / "models" / path,
+                                      fs::path(path)};
   for (const auto& c : candidates) {
     if (!PathExists(c)) continue;
     std::error_code ec;

@@ -45,7 +45,7 @@ std::string GainsJson(const QballGains& g) {
 
 SysidSetup LoadSysidSetup(const SysidRequest& request) {
   const std::string path = request.scenario_path.empty()
-                               ? std::string(TACSIM_SOURCE_DIR) + "/scenes/sysid.yaml"
+                               ? DataDir() + "/scenes/sysid.yaml"
                                : request.scenario_path;
   YAML::Node root = LoadYamlFile(path);
   for (const auto& o : request.overrides) ApplyOverride(root, o);

@@ -446,5 +446,36 @@ TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   EXPECT_GT(total, M_PI);
 }
 
+// The install is self-contained: installed to a prefix and moved elsewhere, the binary finds its
+// data in ../share/tacsim (not in the source tree it was built from) and flies a shipped thesis
+// scenario from another folder; without the installed model a scenario fails although the source
+// tree has it, and TACSIM_DATA_DIR overrides where the data is.
+TEST(PluginInstall, InstallIsSelfContainedAndRelocatable) {
+  TempDir dir("tacsim_install_data");
+  Shell r = Sh("cmake --install " + std::string(TACSIM_BINARY_DIR) + " --prefix " + (dir / "prefix"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  fs::rename(dir / "prefix", dir / "moved");
+  const std::string bin = dir / "moved/bin/tacsim", share = dir / "moved/share/tacsim";
+  for (const char* f : {"models/qball_x4.xml", "models/plant_thesis.yaml", "scenes/worlds/lab_4x4.xml",
+                        "scenes/worlds/field.xml", "scenes/thesis/fl_3uav.yaml", "scenes/hover.yaml"}) {
+    EXPECT_TRUE(fs::exists(share + "/" + f)) << f;
+  }
+  const std::string cd = "cd " + (dir / "") + " && env -u TACSIM_DATA_DIR ";
+  r = Sh(cd + bin + " run " + share + "/scenes/thesis/fl_3uav.yaml --set duration_s=8 --out " + (dir / "fl"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "fl/metrics.json"));
+  // A scenario of its own, with the default vehicle and plant models (found only in the data).
+  std::ofstream(dir / "s.yaml") << "duration_s: 6\nvehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: hover}}]\n";
+  r = Sh(cd + bin + " run s.yaml --out " + (dir / "a"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  fs::remove(share + "/models/qball_x4.xml");
+  r = Sh(cd + bin + " run s.yaml --out " + (dir / "b"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // the source tree's copy is not used
+  EXPECT_NE(r.output.find("qball_x4.xml"), std::string::npos) << r.output;
+  r = Sh("cd " + (dir / "") + " && TACSIM_DATA_DIR=" + std::string(TACSIM_SOURCE_DIR) + " " + bin + " run s.yaml --out " +
+         (dir / "c"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 }  // namespace
 }  // namespace tacsim
