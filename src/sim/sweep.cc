@@ -246,7 +246,9 @@ std::string MergeSweepMetrics(const std::vector<SweepJob>& jobs) {
           }
           row["metric:" + k] = v;
         }
-        row["status"] = row["metric:run.interrupted"] == "true" ? "interrupted" : "ok";
+        row["status"] = row["metric:run.interrupted"] == "true" ? "interrupted"
+                        : row.count("metric:run.failed.vehicle")   ? "tactic_failed"
+                                                                   : "ok";
       } catch (const YAML::Exception&) {
         row["status"] = "bad_metrics";
       }

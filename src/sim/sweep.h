@@ -71,7 +71,9 @@ int DoneJobs(const std::string& joblog);
 
 // Merges the jobs' metrics.json into CSV text: columns index, status, the axes, then every
 // metric key flattened with dots (vehicles.uav1.crashed), in order of first appearance; a run
-// without metrics.json has status "failed" and empty metric cells.
+// without metrics.json has status "failed" and empty metric cells, one a tactic stopped
+// (metrics.json's run.failed, src/sim/tactic_call.h) "tactic_failed", an interrupted one
+// "interrupted", else "ok".
 std::string MergeSweepMetrics(const std::vector<SweepJob>& jobs);
 
 }  // namespace tacsim

@@ -370,6 +370,21 @@ TEST(PluginAbiCli, OldStringAbiIsNamed) {
   EXPECT_NE(r.output.find("undefined symbol"), std::string::npos) << r.output;
 }
 
+// A sweep job whose tactic fails is status tactic_failed in sweep.csv (its outputs are there);
+// the other jobs fly on.
+TEST(PluginMisuse, SweepMarksTheJobWhoseTacticFailed) {
+  TempDir dir("tacsim_plugin_sweep_fail");
+  std::ofstream(dir / "s.yaml") << "duration_s: 9\nflight: {takeoff_s: 5}\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_throw_step}}]\n";
+  std::ofstream(dir / "spec.yaml") << "scenario: s.yaml\ngrid: {vehicles.0.tactic.params.at_s: [7, 100]}\n";
+  const Shell r = Sh(Tacsim() + " --plugin " + Fixture("fixture_misbehave") + " sweep " + (dir / "spec.yaml") +
+                     " --out " + (dir / "out") + " --jobs 1");
+  EXPECT_NE(r.exit_code, 0) << r.output;  // a job failed
+  const std::string csv = ReadText(dir / "out/sweep.csv");
+  EXPECT_NE(csv.find("1,tactic_failed,7,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("2,ok,100,"), std::string::npos) << csv;
+}
+
 // A sweep validates and flies a plug-in tactic: the sweep's --plugin reaches every job (jobs.txt
 // names it), every run flies the plug-in's tactic, and without the plug-in the sweep is refused
 // up front (exit 2) instead of failing job by job.
