@@ -5,7 +5,8 @@
 #                                           relative to itself (src/common/paths.h DataDir)
 #   PREFIX/include/tacsim/src/**.h          the core's headers, included as "src/tactic/tactic.h"
 #   PREFIX/lib/cmake/tacsim/                the CMake package: find_package(tacsim) gives the
-#                                           target tacsim::core and tacsim_add_plugin()
+#                                           target tacsim::core and tacsim_add_plugin(), and
+#                                           tacsim::testing (tests/CMakeLists.txt installs it)
 include(CMakePackageConfigHelpers)
 include(GNUInstallDirs)
 install(TARGETS tacsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
@@ -18,7 +19,7 @@ set(TACSIM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/tacsim")
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/tacsimConfig.cmake.in"
                               "${PROJECT_BINARY_DIR}/tacsimConfig.cmake"
                               INSTALL_DESTINATION "${TACSIM_CMAKE_DIR}"
-                              PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_BINDIR)
+                              PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_BINDIR CMAKE_INSTALL_LIBDIR)
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmake"
                                  COMPATIBILITY ExactVersion)
 install(FILES "${PROJECT_BINARY_DIR}/tacsimConfig.cmake" "${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmake"

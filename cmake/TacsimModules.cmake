@@ -3,6 +3,7 @@
 # dependency graph is acyclic by construction; the include check (check_layering.cmake) makes
 # the sources keep to it.
 set(TACSIM_MODULE_TARGETS "")
+set(TACSIM_MODULE_ARCHIVES "")  # $<TARGET_FILE> of every static one (the binary, tacsim::testing)
 set(TACSIM_MODULE_GRAPH "")
 function(tacsim_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
@@ -24,6 +25,7 @@ function(tacsim_module name)
   if(srcs)
     add_library(tacsim_${name} STATIC ${srcs})
     target_link_libraries(tacsim_${name} PUBLIC ${deps})
+    set(TACSIM_MODULE_ARCHIVES ${TACSIM_MODULE_ARCHIVES} "$<TARGET_FILE:tacsim_${name}>" PARENT_SCOPE)
   else()
     add_library(tacsim_${name} INTERFACE)
     target_link_libraries(tacsim_${name} INTERFACE ${deps})

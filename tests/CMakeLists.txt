@@ -4,6 +4,11 @@ include(GoogleTest)
 # The tactic test harness (tests/harness/tactic_harness.h), linked into every test program.
 add_library(tacsim_test_harness STATIC harness/tactic_harness.cc)
 target_link_libraries(tacsim_test_harness PUBLIC tacsim_controllers)
+# Installed with the core's and the built-ins' static libraries: find_package(tacsim)'s
+# tacsim::testing (cmake/tacsimConfig.cmake.in), so a tactic is unit-tested out of tree.
+install(FILES "$<TARGET_FILE:tacsim_test_harness>" "$<TARGET_FILE:tacsim_controllers>" ${TACSIM_MODULE_ARCHIVES}
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/tacsim")
+install(FILES harness/tactic_harness.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/tacsim/tests/harness")
 
 # One GoogleTest program per folder of tests/ (mirroring src/ and controllers/).
 file(GLOB TACSIM_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")

@@ -5,14 +5,7 @@ target_link_libraries(tacsim PRIVATE tacsim_controllers CLI11::CLI11)
 # Tactic plug-ins (src/tactic/plugin.h) call into the core of the binary that loads them: the
 # binary exports its symbols and holds every object of the core, used by tacsim itself or not.
 set_target_properties(tacsim PROPERTIES ENABLE_EXPORTS ON)
-set(whole "")
-foreach(t ${TACSIM_MODULE_TARGETS})
-  get_target_property(type ${t} TYPE)
-  if(type STREQUAL "STATIC_LIBRARY")
-    list(APPEND whole "$<TARGET_FILE:${t}>")
-  endif()
-endforeach()
-target_link_options(tacsim PRIVATE "LINKER:--whole-archive" ${whole} "LINKER:--no-whole-archive")
+target_link_options(tacsim PRIVATE "LINKER:--whole-archive" ${TACSIM_MODULE_ARCHIVES} "LINKER:--no-whole-archive")
 
 # Prop-wash model-vs-measurement table (tools/aero_calibration.sh; logic in src/aero/calibration.cc).
 add_executable(aero_calibration aero_calibration.cc)

@@ -415,8 +415,8 @@ TEST(PluginCli, SweepForwardsPluginsToEveryJob) {
 }
 
 // Installs this build tree into a temporary prefix, builds tests/plugin/example against the
-// install in its own folder, and flies it through the installed binary, loaded from the scenario
-// key. The vehicle must fly the commanded circle: after two thirds of a lap its distance to the
+// install in its own folder (the plug-in and its unit test on the installed harness, which must
+// pass), and flies it through the installed binary, loaded from the scenario key. The vehicle must fly the commanded circle: after two thirds of a lap its distance to the
 // center stays within 0.1 m of the radius, and it goes round (more than half a turn).
 TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   TempDir dir("tacsim_plugin_install");
@@ -432,6 +432,10 @@ TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string lib = dir / "example/example_orbit.so";
   ASSERT_TRUE(fs::exists(lib)) << r.output;
+  // Its unit test, built against the installed tacsim::testing, flies it on the plant.
+  r = Sh(dir / "example/orbit_unit");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("orbit_unit: radius"), std::string::npos) << r.output;
   // The scenario names the library itself (plugins: relative to the scenario file).
   std::ifstream in(src + "/tests/plugin/example/orbit.yaml");
   std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -7,3 +7,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(tacsim REQUIRED)
 tacsim_add_plugin(example_orbit orbit.cc)
+# Its unit test on the identified plant, with the installed harness: build/orbit_unit (exit 0: ok).
+# tacsim::testing is installed when tacsim was built with its tests (TACSIM_BUILD_TESTS, default).
+if(TARGET tacsim::testing)
+  add_executable(orbit_unit orbit_unit.cc orbit.cc)
+  target_link_libraries(orbit_unit PRIVATE tacsim::testing)
+endif()
