@@ -46,8 +46,8 @@ endif()
 
 # Plug-in libraries for tests/plugin (fixture_plugin.cc), one per kind.
 if(TARGET plugin_test)
-  set(kinds good duplicate abi noentry misbehave)
-  foreach(i RANGE 1 5)
+  set(kinds good duplicate abi noentry misbehave blocks)
+  foreach(i RANGE 1 6)
     math(EXPR j "${i} - 1")
     list(GET kinds ${j} kind)
     add_library(fixture_${kind} MODULE plugin/fixture_plugin.cc)

@@ -5,7 +5,10 @@ target_link_libraries(tacsim PRIVATE tacsim_controllers CLI11::CLI11)
 # Tactic plug-ins (src/tactic/plugin.h) call into the core of the binary that loads them: the
 # binary exports its symbols and holds every object of the core, used by tacsim itself or not.
 set_target_properties(tacsim PROPERTIES ENABLE_EXPORTS ON)
-target_link_options(tacsim PRIVATE "LINKER:--whole-archive" ${TACSIM_MODULE_ARCHIVES} "LINKER:--no-whole-archive")
+# The built-in tactics too: their building blocks are a supported API for plug-ins
+# (controllers/README.md, "Building blocks").
+target_link_options(tacsim PRIVATE "LINKER:--whole-archive" ${TACSIM_MODULE_ARCHIVES} "$<TARGET_FILE:tacsim_controllers>"
+                    "LINKER:--no-whole-archive")
 
 # Prop-wash model-vs-measurement table (tools/aero_calibration.sh; logic in src/aero/calibration.cc).
 add_executable(aero_calibration aero_calibration.cc)

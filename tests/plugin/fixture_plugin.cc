@@ -5,6 +5,8 @@
 //   4 no entry point: a shared library that is not a tacsim plug-in
 //   5 misbehave: tactics that break the rules from `at_s` on (a parameter, read with the
 //     tacsim binary's YamlMap: loaded only by the binary), one per way of breaking them
+//   6 building blocks: a tactic that logs the built-ins' separation rule (controllers/encircle/
+//     separation.h), resolved against the tacsim binary
 // Kinds 1-4 use only what the headers define inline, so they load into any program.
 #include <cmath>
 #include <limits>
@@ -106,6 +108,35 @@ void Register(tacsim::TacticRegistrar& r) {
   }
 }
 
+}  // namespace
+TACSIM_PLUGIN(Register)
+#elif FIXTURE_KIND == 6
+#include "controllers/encircle/separation.h"
+namespace {
+// Holds its start; logs SeparationRule(w_D 0.1, gamma 0.3, theta 0, neighbours at 1 and -0.5 rad).
+class Separation : public tacsim::Tactic {
+ public:
+  explicit Separation(const Eigen::Vector3d& p) { sp_.position_m = p; }
+  tacsim::Command Step(const tacsim::Observation&) override {
+    const auto r = tacsim::encircle::SeparationRule(0.1, 0.3, 0.0, {1.0, -0.5});
+    tacsim::Command c;
+    c.setpoint = sp_;
+    c.diagnostics = {r.omega_ref_radps, r.gap_front_rad, r.gap_back_rad};
+    return c;
+  }
+  std::vector<std::string> DiagnosticNames() const override { return {"omega_ref_radps", "front_rad", "back_rad"}; }
+
+ private:
+  tacsim::PositionSetpoint sp_;
+};
+
+void Register(tacsim::TacticRegistrar& r) {
+  r.Add({"fixture_separation", "logs the separation rule",
+         [](const tacsim::TacticContext& ctx, tacsim::YamlMap&) -> std::unique_ptr<tacsim::Tactic> {
+           return std::make_unique<Separation>(
+               Eigen::Vector3d(ctx.initial_position_m.x(), ctx.initial_position_m.y(), ctx.cruise_altitude_m));
+         }});
+}
 }  // namespace
 TACSIM_PLUGIN(Register)
 #else

@@ -385,6 +385,24 @@ TEST(PluginMisuse, SweepMarksTheJobWhoseTacticFailed) {
   EXPECT_NE(csv.find("2,ok,100,"), std::string::npos) << csv;
 }
 
+// A plug-in may call the built-ins' building blocks (controllers/README.md): they resolve against
+// the binary, which holds all of them. The separation rule, eq. 3.43: w = w_D + (gamma / 3)
+// (gap_front - gap_back) = 0.1 + 0.1 (1 - 0.5) = 0.15 rad/s.
+TEST(PluginCli, BuildingBlocksResolveAgainstTheBinary) {
+  TempDir dir("tacsim_plugin_blocks");
+  std::ofstream(dir / "s.yaml") << "duration_s: 7\nflight: {takeoff_s: 5}\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_separation}}]\n";
+  const Shell r = Sh(Tacsim() + " run " + (dir / "s.yaml") + " --out " + (dir / "out") + " --plugin " +
+                     Fixture("fixture_blocks"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const LogTable log = LogTable::Load(dir / "out/log.csv");
+  const auto w = log.Column("q1.omega_ref_radps"), front = log.Column("q1.front_rad"), back = log.Column("q1.back_rad");
+  ASSERT_FALSE(w.empty());
+  EXPECT_NEAR(w.back(), 0.15, 1e-12);
+  EXPECT_NEAR(front.back(), 1.0, 1e-12);
+  EXPECT_NEAR(back.back(), 0.5, 1e-12);
+}
+
 // A sweep validates and flies a plug-in tactic: the sweep's --plugin reaches every job (jobs.txt
 // names it), every run flies the plug-in's tactic, and without the plug-in the sweep is refused
 // up front (exit 2) instead of failing job by job.
@@ -425,6 +443,9 @@ TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(dir / "prefix/include/tacsim/src/tactic/tactic.h"));
   ASSERT_TRUE(fs::exists(dir / "prefix/lib/cmake/tacsim/tacsimConfig.cmake"));
+  for (const char* h : {"polar.h", "target_estimator.h", "separation.h", "plant_observer.h"}) {
+    EXPECT_TRUE(fs::exists(dir / (std::string("prefix/include/tacsim/controllers/encircle/") + h))) << h;
+  }
   r = Sh("cmake -S " + src + "/tests/plugin/example -B " + (dir / "example") +
          " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" + (dir / "prefix"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
