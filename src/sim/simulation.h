@@ -28,6 +28,7 @@
 #include "src/sim/physics_worlds.h"
 #include "src/sim/run_log.h"
 #include "src/sim/schedule.h"
+#include "src/sim/tactic_call.h"
 #include "src/sim/thread_pool.h"
 #include "src/sim/vehicle_runtime.h"
 #include "src/sim/wrench_source.h"
@@ -65,6 +66,9 @@ class Simulation {
   // final log row at that time; stopped_early() then says so.
   void SetStopFlag(const std::atomic<int>* flag) { stop_flag_ = flag; }
   bool stopped_early() const { return stopped_early_; }
+  // The first tactic that failed (src/sim/tactic_call.h), in vehicle order; Run() stops at the
+  // next physics step after it, as for the stop flag. nullptr: none.
+  const TacticFailure* tactic_failure() const;
   // Runs to the scenario's duration (or until `until_s` if smaller). Never throws from the loop.
   void Run(double until_s = -1.0);
   // One physics step: the schedule's tasks due at it.
@@ -108,7 +112,7 @@ class Simulation {
   void StepPhysics();      // the worlds' step (events held), then the clock advances
   Observation MakeObservation(int i, bool with_inbox);
   void TacticTick();
-  void ApplyCommand(int i, Command cmd);  // a tactic's output: setpoint, events, packets
+  void ApplyCommand(int i, std::optional<Command> cmd);  // a tactic's output: setpoint, events, packets
   void LowLevelTick();
   void ApplyFaults();
   void Crash(int i, const std::string& why);  // once per vehicle: event, metrics, mode
@@ -163,7 +167,7 @@ class Simulation {
   std::vector<Eigen::Vector3d> positions_;        // TacticTick scratch: true positions
   std::vector<bool> flying_;                      // TacticTick scratch: alive and not crashed
   std::vector<Observation> observations_;         // TacticTick scratch (parallel path)
-  std::vector<Command> commands_;
+  std::vector<std::optional<Command>> commands_;
   std::vector<PredictedTrajectory> predictions_;  // SafetyTick scratch: what each broadcasts
 };
 

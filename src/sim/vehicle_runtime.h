@@ -13,6 +13,7 @@
 #include "src/estimation/vehicle_sensing.h"
 #include "src/io/scenario.h"
 #include "src/safety/safety_filter.h"
+#include "src/sim/tactic_call.h"
 #include "src/tactic/tactic.h"
 #include "src/vehicle/binding.h"
 #include "src/vehicle/qball_controller.h"
@@ -49,7 +50,7 @@ struct VehicleRuntime {
   double start_z_m = 0.0;                 // COM height at t = 0 (take-off ramp start) [m]
   bool motor_failed[4] = {false, false, false, false};
   std::vector<FaultConfig> faults;        // pending, sorted by time
-  long setpoint_rejections = 0;           // non-finite tactic outputs held
+  TacticGuard guard;                      // calls the tactic: failures, rejections (src/sim/tactic_call.h)
   // Safety layer (src/safety): nullptr filter = opted out or layer off.
   std::unique_ptr<SafetyFilter> safety;
   std::unique_ptr<NeighbourTable> known;  // newest predictions received from the others

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "controllers/registry.h"
 #include "src/io/log_table.h"
@@ -135,6 +136,273 @@ TEST(PluginCli, ErrorsExitWithCode2) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
+// The first line of `text` containing `needle` ("" if none).
+std::string LineWith(const std::string& text, const std::string& needle) {
+  const size_t at = text.find(needle);
+  if (at == std::string::npos) return "";
+  const size_t begin = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+  return text.substr(begin, text.find('\n', at) - begin);
+}
+
+std::string Tacsim() { return std::string(TACSIM_BINARY_DIR) + "/tools/tacsim"; }
+
+// `--plugin` takes one library per flag, before or after the subcommand, and repeats: the
+// scenario after it stays the scenario, a second library needs a second flag.
+TEST(PluginCli, PluginFlagTakesOneValueBeforeOrAfterTheSubcommand) {
+  TempDir dir("tacsim_plugin_flag");
+  std::ofstream(dir / "s.yaml") << "duration_s: 3\nflight: {takeoff_s: 2}\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_hold}}]\n";
+  const std::string good = Fixture("fixture_good"), more = Fixture("fixture_misbehave");
+  Shell r = Sh(Tacsim() + " run --plugin " + good + " " + (dir / "s.yaml") + " --out " + (dir / "a"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = Sh(Tacsim() + " --plugin " + good + " run " + (dir / "s.yaml") + " --out " + (dir / "b"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = Sh(Tacsim() + " run " + (dir / "s.yaml") + " --plugin " + good + " --plugin " + more + " --out " + (dir / "c"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // Two libraries after one flag: the second is not a library of --plugin.
+  r = Sh(Tacsim() + " tactics --plugin " + good + " " + more);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown tactic"), std::string::npos) << r.output;
+}
+
+// `tacsim tactics` and `tacsim keys` load the --plugin libraries (and `tactics --scenario` the
+// scenario's `plugins:`): a plug-in's tactic lists with its parameters and where it came from.
+TEST(PluginCli, TacticsListsPluginTacticsWithTheirParameters) {
+  const std::string lib = Fixture("fixture_misbehave");
+  for (const std::string& args : {" --plugin " + lib + " tactics fixture_nan_step",
+                                  " tactics --plugin " + lib + " fixture_nan_step",
+                                  " tactics fixture_nan_step --plugin " + lib}) {
+    const Shell r = Sh(Tacsim() + args);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("fixture_nan_step: breaks the tactic rules"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(plug-in " + fs::canonical(lib).string() + ")"), std::string::npos) << r.output;
+    const std::string at_s = LineWith(r.output, "  at_s ");
+    EXPECT_NE(at_s.find("number"), std::string::npos) << r.output;
+    EXPECT_NE(at_s.find(" 7 "), std::string::npos) << at_s;  // the default, then the range
+    EXPECT_NE(at_s.find(">= 0"), std::string::npos) << at_s;
+    EXPECT_EQ(r.output.find("hover:"), std::string::npos) << "NAME lists only that tactic: " << r.output;
+  }
+  Shell r = Sh(Tacsim() + " tactics fixture_nan_step");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown tactic 'fixture_nan_step'"), std::string::npos) << r.output;
+  TempDir dir("tacsim_plugin_tactics");
+  std::ofstream(dir / "s.yaml") << "duration_s: 10\nplugins: [" << lib << "]\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_nan_step}}]\n";
+  r = Sh(Tacsim() + " tactics --scenario " + (dir / "s.yaml") + " fixture_nan_step");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("at_s"), std::string::npos) << r.output;
+  r = Sh(Tacsim() + " --plugin " + lib + " keys");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("duration_s"), std::string::npos) << r.output;
+  r = Sh(Tacsim() + " keys --plugin " + Fixture("fixture_abi"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("built for another tacsim"), std::string::npos) << r.output;
+}
+
+// encircle_fl's plant_model is optional (the vehicle's model by default): not "required".
+TEST(PluginCli, TacticsListsOptionalPlantModelAsOptional) {
+  const Shell r = Sh(Tacsim() + " tactics encircle_fl");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string line = LineWith(r.output, "  plant_model ");
+  ASSERT_FALSE(line.empty()) << r.output;
+  EXPECT_EQ(line.find("required"), std::string::npos) << line;
+  EXPECT_NE(LineWith(r.output, "  radius_m ").find("required"), std::string::npos) << r.output;
+}
+
+// Runs one vehicle flying the misbehaving plug-in tactic `type` with `params` for duration_s (take-
+// off 5 s) into dir/out.
+Shell RunMisbehaving(const TempDir& dir, const std::string& type, const std::string& params, double duration_s) {
+  std::ofstream(dir / "s.yaml") << "duration_s: " << duration_s << "\nflight: {takeoff_s: 5}\n"
+                                << "vehicles:\n  - {name: q1, position_m: [0, 0, 0], tactic: {type: "
+                                << type << ", params: " << params << "}}\n";
+  return Sh(Tacsim() + " --plugin " + Fixture("fixture_misbehave") + " run " + (dir / "s.yaml") + " --out " +
+            (dir / "out"));
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Every output of a run is there, none under a temporary name.
+void ExpectCompleteOutputs(const std::string& out) {
+  for (const char* f : {"log.csv", "events.csv", "metrics.json", "run_info.json", "scene.xml"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  }
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  }
+}
+
+// The rows of events.csv with this event.
+std::vector<std::string> EventRows(const std::string& out, const std::string& event) {
+  std::ifstream in(out + "/events.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("," + event + ",") != std::string::npos) rows.push_back(line);
+  }
+  return rows;
+}
+
+// A tactic that throws in Step() or InnerStep() at 7 s stops the run like an interrupt: exit 1
+// with a message naming vehicle, tactic, time and the exception's message; every output up to
+// then written and committed (no .tmp), the log up to the step after it, an events.csv row and
+// metrics.json's "failed".
+TEST(PluginMisuse, ThrowInStepOrInnerStepKeepsTheOutputsAndNamesTheCulprit) {
+  for (const std::string where : {"Step", "InnerStep"}) {
+    SCOPED_TRACE(where);
+    TempDir dir("tacsim_plugin_throw");
+    const std::string type = where == "Step" ? "fixture_throw_step" : "fixture_throw_inner";
+    const Shell r = RunMisbehaving(dir, type, "{at_s: 7}", 12);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    const std::string what = "injected failure in " + where + "()";
+    for (const std::string& s : std::vector<std::string>{"vehicle q1", "tactic '" + type + "'", "t = 7.000 s", where + "() threw: " + what}) {
+      EXPECT_NE(r.output.find(s), std::string::npos) << s << " in: " << r.output;
+    }
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    const std::string out = dir / "out";
+    ExpectCompleteOutputs(out);
+    const auto rows = EventRows(out, "tactic_failed");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].rfind("7.000,q1,tactic_failed,", 0), 0u) << rows[0];
+    EXPECT_NE(rows[0].find(type), std::string::npos) << rows[0];
+    EXPECT_NE(rows[0].find(what), std::string::npos) << rows[0];
+    const std::string metrics = ReadText(out + "/metrics.json");
+    EXPECT_NE(metrics.find("\"interrupted\": false"), std::string::npos) << metrics;
+    EXPECT_NE(metrics.find("\"failed\": {\"vehicle\": \"q1\", \"tactic\": \"" + type + "\", \"time_s\": 7"),
+              std::string::npos) << metrics;
+    EXPECT_NE(metrics.find(what), std::string::npos) << metrics;
+    const LogTable log = LogTable::Load(out + "/log.csv");
+    const auto t = log.Column("t_s");
+    ASSERT_FALSE(t.empty());
+    EXPECT_GE(t.back(), 7.0);   // the log runs up to the failure ...
+    EXPECT_LE(t.back(), 7.002);  // ... and stops at the next physics step
+  }
+}
+
+// NaN setpoints from 7 s on (10 s run) are held and every one counted. From Step() each is an
+// event: the ticks at 7.0, 7.5, ... 9.5 s, 6. From InnerStep() the first is, naming InnerStep():
+// of 600 low-level ticks (7.000 .. 9.995 s at 200 Hz).
+TEST(PluginMisuse, NanSetpointIsHeldCountedAndAnEvent) {
+  struct Case {
+    const char* type;
+    size_t events;
+    int count;
+  };
+  for (const Case& c : {Case{"fixture_nan_step", 6, 6}, Case{"fixture_nan_inner", 1, 600}}) {
+    SCOPED_TRACE(c.type);
+    TempDir dir("tacsim_plugin_nan");
+    const Shell r = RunMisbehaving(dir, c.type, "{at_s: 7}", 10);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto rows = EventRows(dir / "out", "setpoint_rejected");
+    ASSERT_EQ(rows.size(), c.events);
+    EXPECT_EQ(rows[0].rfind("7.000,q1,setpoint_rejected,", 0), 0u) << rows[0];
+    EXPECT_EQ(rows[0].find("InnerStep()") != std::string::npos, c.events == 1) << rows[0];
+    const std::string metrics = ReadText(dir / "out/metrics.json");
+    EXPECT_NE(metrics.find("\"setpoint_rejections\": " + std::to_string(c.count) + "\n"), std::string::npos)
+        << metrics;
+  }
+}
+
+// A NaN report radius from 9 s on (steady state from 7.5 s): those ticks are not graded, the
+// first is an event, metrics.json counts them (9.0 and 9.5 s) and keeps the radius graded on the
+// ticks before.
+TEST(PluginMisuse, NanReportRadiusIsAnEventAndCountedAndKeepsTheMetrics) {
+  TempDir dir("tacsim_plugin_nan_report");
+  const Shell r = RunMisbehaving(dir, "fixture_nan_report", "{at_s: 9}", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = EventRows(dir / "out", "report_invalid");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].rfind("9.000,q1,report_invalid,circle radius_m", 0), 0u) << rows[0];
+  const std::string metrics = ReadText(dir / "out/metrics.json");
+  EXPECT_NE(metrics.find("\"invalid_reports\": 2"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"radius_err_ss_pct\""), std::string::npos) << metrics;
+}
+
+// Diagnostics of another length than DiagnosticNames() fail at the first tactic tick (5 s): exit
+// 1, the expected and the given length named, the outputs up to then kept.
+TEST(PluginMisuse, WrongDiagnosticsLengthFailsAtTheFirstTick) {
+  TempDir dir("tacsim_plugin_diagnostics");
+  const Shell r = RunMisbehaving(dir, "fixture_bad_diagnostics", "{at_s: 0}", 10);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  for (const char* s : {"vehicle q1", "tactic 'fixture_bad_diagnostics'", "t = 5.000 s",
+                        "Step() returned 2 diagnostics, DiagnosticNames() names 1"}) {
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << " in: " << r.output;
+  }
+  ExpectCompleteOutputs(dir / "out");
+  EXPECT_EQ(EventRows(dir / "out", "tactic_failed").size(), 1u);
+}
+
+// Stale plug-ins (tests/CMakeLists.txt): fixture_good built against interface headers with one
+// change each and the same plug-in ABI version. Each is refused at load, exit 2, the message
+// naming the type whose layout differs; no output is written.
+TEST(PluginAbiCli, StalePluginsAreRefusedNamingTheChangedType) {
+  struct Case {
+    const char* fixture;
+    const char* type;
+  };
+  TempDir dir("tacsim_plugin_stale");
+  const std::string scene = std::string(TACSIM_SOURCE_DIR) + "/scenes/hover.yaml";
+  for (const Case& c : {Case{"fixture_stale_padding", "Command"}, Case{"fixture_stale_virtual", "Tactic"},
+                        Case{"fixture_stale_reorder", "TacticContext"}}) {
+    SCOPED_TRACE(c.fixture);
+    const Shell r = Sh(Tacsim() + " run " + scene + " --out " + (dir / "out") + " --plugin " + Fixture(c.fixture));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string(c.fixture) + ".so: built for another tacsim: plug-in ABI " +
+                            std::to_string(TACSIM_PLUGIN_ABI_VERSION) + " as here, but the layout of " + c.type),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("changed without a new plug-in ABI version"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+  // Each changed only its own type.
+  const Shell r = Sh(Tacsim() + " tactics --plugin " + Fixture("fixture_stale_padding"));
+  EXPECT_NE(r.output.find("the layout of Command differs"), std::string::npos) << r.output;
+}
+
+// A plug-in built with the pre-C++11 std::string ABI fails to resolve the binary's symbols; the
+// message says why (the string ABI), not only which symbol is missing.
+TEST(PluginAbiCli, OldStringAbiIsNamed) {
+  const Shell r = Sh(Tacsim() + " tactics --plugin " + Fixture("fixture_old_string_abi"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("built for another tacsim: built with the pre-C++11 std::string ABI "
+                          "(_GLIBCXX_USE_CXX11_ABI=0); this tacsim uses the C++11 std::string ABI"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("undefined symbol"), std::string::npos) << r.output;
+}
+
+// A sweep job whose tactic fails is status tactic_failed in sweep.csv (its outputs are there);
+// the other jobs fly on.
+TEST(PluginMisuse, SweepMarksTheJobWhoseTacticFailed) {
+  TempDir dir("tacsim_plugin_sweep_fail");
+  std::ofstream(dir / "s.yaml") << "duration_s: 9\nflight: {takeoff_s: 5}\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_throw_step}}]\n";
+  std::ofstream(dir / "spec.yaml") << "scenario: s.yaml\ngrid: {vehicles.0.tactic.params.at_s: [7, 100]}\n";
+  const Shell r = Sh(Tacsim() + " --plugin " + Fixture("fixture_misbehave") + " sweep " + (dir / "spec.yaml") +
+                     " --out " + (dir / "out") + " --jobs 1");
+  EXPECT_NE(r.exit_code, 0) << r.output;  // a job failed
+  const std::string csv = ReadText(dir / "out/sweep.csv");
+  EXPECT_NE(csv.find("1,tactic_failed,7,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("2,ok,100,"), std::string::npos) << csv;
+}
+
+// A plug-in may call the built-ins' building blocks (controllers/README.md): they resolve against
+// the binary, which holds all of them. The separation rule, eq. 3.43: w = w_D + (gamma / 3)
+// (gap_front - gap_back) = 0.1 + 0.1 (1 - 0.5) = 0.15 rad/s.
+TEST(PluginCli, BuildingBlocksResolveAgainstTheBinary) {
+  TempDir dir("tacsim_plugin_blocks");
+  std::ofstream(dir / "s.yaml") << "duration_s: 7\nflight: {takeoff_s: 5}\n"
+                                   "vehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: fixture_separation}}]\n";
+  const Shell r = Sh(Tacsim() + " run " + (dir / "s.yaml") + " --out " + (dir / "out") + " --plugin " +
+                     Fixture("fixture_blocks"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const LogTable log = LogTable::Load(dir / "out/log.csv");
+  const auto w = log.Column("q1.omega_ref_radps"), front = log.Column("q1.front_rad"), back = log.Column("q1.back_rad");
+  ASSERT_FALSE(w.empty());
+  EXPECT_NEAR(w.back(), 0.15, 1e-12);
+  EXPECT_NEAR(front.back(), 1.0, 1e-12);
+  EXPECT_NEAR(back.back(), 0.5, 1e-12);
+}
+
 // A sweep validates and flies a plug-in tactic: the sweep's --plugin reaches every job (jobs.txt
 // names it), every run flies the plug-in's tactic, and without the plug-in the sweep is refused
 // up front (exit 2) instead of failing job by job.
@@ -165,8 +433,8 @@ TEST(PluginCli, SweepForwardsPluginsToEveryJob) {
 }
 
 // Installs this build tree into a temporary prefix, builds tests/plugin/example against the
-// install in its own folder, and flies it through the installed binary, loaded from the scenario
-// key. The vehicle must fly the commanded circle: after two thirds of a lap its distance to the
+// install in its own folder (the plug-in and its unit test on the installed harness, which must
+// pass), and flies it through the installed binary, loaded from the scenario key. The vehicle must fly the commanded circle: after two thirds of a lap its distance to the
 // center stays within 0.1 m of the radius, and it goes round (more than half a turn).
 TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   TempDir dir("tacsim_plugin_install");
@@ -175,6 +443,9 @@ TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(dir / "prefix/include/tacsim/src/tactic/tactic.h"));
   ASSERT_TRUE(fs::exists(dir / "prefix/lib/cmake/tacsim/tacsimConfig.cmake"));
+  for (const char* h : {"polar.h", "target_estimator.h", "separation.h", "plant_observer.h"}) {
+    EXPECT_TRUE(fs::exists(dir / (std::string("prefix/include/tacsim/controllers/encircle/") + h))) << h;
+  }
   r = Sh("cmake -S " + src + "/tests/plugin/example -B " + (dir / "example") +
          " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" + (dir / "prefix"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -182,6 +453,10 @@ TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string lib = dir / "example/example_orbit.so";
   ASSERT_TRUE(fs::exists(lib)) << r.output;
+  // Its unit test, built against the installed tacsim::testing, flies it on the plant.
+  r = Sh(dir / "example/orbit_unit");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("orbit_unit: radius"), std::string::npos) << r.output;
   // The scenario names the library itself (plugins: relative to the scenario file).
   std::ifstream in(src + "/tests/plugin/example/orbit.yaml");
   std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -209,6 +484,37 @@ TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
     prev = a;
   }
   EXPECT_GT(total, M_PI);
+}
+
+// The install is self-contained: installed to a prefix and moved elsewhere, the binary finds its
+// data in ../share/tacsim (not in the source tree it was built from) and flies a shipped thesis
+// scenario from another folder; without the installed model a scenario fails although the source
+// tree has it, and TACSIM_DATA_DIR overrides where the data is.
+TEST(PluginInstall, InstallIsSelfContainedAndRelocatable) {
+  TempDir dir("tacsim_install_data");
+  Shell r = Sh("cmake --install " + std::string(TACSIM_BINARY_DIR) + " --prefix " + (dir / "prefix"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  fs::rename(dir / "prefix", dir / "moved");
+  const std::string bin = dir / "moved/bin/tacsim", share = dir / "moved/share/tacsim";
+  for (const char* f : {"models/qball_x4.xml", "models/plant_thesis.yaml", "scenes/worlds/lab_4x4.xml",
+                        "scenes/worlds/field.xml", "scenes/thesis/fl_3uav.yaml", "scenes/hover.yaml"}) {
+    EXPECT_TRUE(fs::exists(share + "/" + f)) << f;
+  }
+  const std::string cd = "cd " + (dir / "") + " && env -u TACSIM_DATA_DIR ";
+  r = Sh(cd + bin + " run " + share + "/scenes/thesis/fl_3uav.yaml --set duration_s=8 --out " + (dir / "fl"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "fl/metrics.json"));
+  // A scenario of its own, with the default vehicle and plant models (found only in the data).
+  std::ofstream(dir / "s.yaml") << "duration_s: 6\nvehicles: [{name: q1, position_m: [0, 0, 0], tactic: {type: hover}}]\n";
+  r = Sh(cd + bin + " run s.yaml --out " + (dir / "a"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  fs::remove(share + "/models/qball_x4.xml");
+  r = Sh(cd + bin + " run s.yaml --out " + (dir / "b"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // the source tree's copy is not used
+  EXPECT_NE(r.output.find("qball_x4.xml"), std::string::npos) << r.output;
+  r = Sh("cd " + (dir / "") + " && TACSIM_DATA_DIR=" + std::string(TACSIM_SOURCE_DIR) + " " + bin + " run s.yaml --out " +
+         (dir / "c"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 }  // namespace

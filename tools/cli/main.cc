@@ -6,15 +6,19 @@
 #include "src/common/error.h"
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/interrupt.h"
+#include "src/sim/tactic_call.h"
 #include "tools/cli/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"tacsim: multi-rotor tactics simulator (MuJoCo + Linear MPC)"};
   app.require_subcommand(1);
-  // Accepted before or after the subcommand: `tacsim run x.yaml --plugin lib.so`.
+  // Accepted before or after the subcommand: `tacsim run x.yaml --plugin lib.so`. One value per
+  // flag, so `tacsim run --plugin lib.so x.yaml` leaves the scenario to `run`; repeat the flag
+  // for more libraries.
   app.fallthrough();
   app.add_option("--plugin", tacsim::cli::PluginPaths(),
-                 "load a tactic plug-in library (shared object) before running (repeatable)");
+                 "load a tactic plug-in library (shared object) before running (repeatable: one per flag)")
+      ->allow_extra_args(false);
   tacsim::cli::AddRunCommand(app);
   tacsim::cli::AddComposeCommand(app);
   tacsim::cli::AddSweepCommand(app);
@@ -35,6 +39,9 @@ int main(int argc, char** argv) {
   } catch (const tacsim::Interrupted& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return e.ExitCode();
+  } catch (const tacsim::RunFailed& e) {  // a tactic failed; the outputs up to then are written
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
   } catch (const tacsim::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
