@@ -1,4 +1,4 @@
-# tacsim_module(NAME [DEPS folder...]): the static library tacsim_NAME of src/NAME/ (an INTERFACE
+# tacsim_module(NAME [DEPS folder...]): the static library tacsim_NAME of src/NAME/ and its subfolders (an INTERFACE
 # library if the folder has headers only). DEPS must name folders declared before, so the
 # dependency graph is acyclic by construction; the include check (check_layering.cmake) makes
 # the sources keep to it.
@@ -16,7 +16,7 @@ function(tacsim_module name)
   endforeach()
   list(REMOVE_DUPLICATES closure)
   set(TACSIM_CLOSURE_${name} ${closure} PARENT_SCOPE)
-  file(GLOB srcs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cc")
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cc")
   set(deps "")
   foreach(d ${M_DEPS})
     list(APPEND deps tacsim_${d})

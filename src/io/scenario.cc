@@ -123,6 +123,7 @@ void ReadVehicleCommon(YamlMap& m, const std::string& file, VehicleConfig* v) {
   } else {
     m.Skip("plant_model");
   }
+  v->low_level = m.String("low_level", v->low_level, LowLevelControllerNames());
   YamlMap gains = m.OptionalMap("gains");
   ReadQballGains(gains, &v->gains);
   YamlMap mocap = m.OptionalMap("mocap");

@@ -68,6 +68,7 @@ struct VehicleConfig {
   std::string model_path;                 // MJCF of the vehicle (default models/qball_x4.xml)
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // initial x, y on the floor; z above floor
   double yaw_rad = 0.0;
+  std::string low_level = kDefaultLowLevel;  // registered low-level controller (low_level_controller.h)
   QballGains gains;                       // low-level gains (defaults + scenario overrides)
   MocapConfig mocap;                      // motion-capture stream (noise, latency, dropouts)
   ImuConfig imu;                          // onboard IMU (src/estimation/imu.h)

@@ -12,6 +12,7 @@
 
 #include "src/common/paths.h"
 #include "src/common/error.h"
+#include "src/vehicle/mixer.h"
 
 namespace tacsim {
 namespace {
@@ -239,9 +240,9 @@ void ValidateVehicleModel(const std::string& path) {
   if (!m) throw InputError(path + ": invalid MJCF: " + OneLine(error));
   int n_site_act = 0;
   for (int i = 0; i < m->nu; ++i) n_site_act += m->actuator_trntype[i] == mjTRN_SITE;
-  if (n_site_act != 4) {
-    throw InputError(path + ": a vehicle model needs exactly 4 site actuators (rotors), found " +
-                     std::to_string(n_site_act));
+  if (n_site_act < 4 || n_site_act > kMaxRotors) {
+    throw InputError(path + ": a vehicle model needs 4 to " + std::to_string(kMaxRotors) +
+                     " site actuators (rotors), found " + std::to_string(n_site_act));
   }
   bool free_root = false;
   for (int j = 0; j < m->njnt; ++j) {

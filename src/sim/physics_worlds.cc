@@ -348,7 +348,7 @@ bool PhysicsWorlds::RecoverFromMujocoReset(int wi, const StepHooks& hooks) {
     for (int b = 0; b < m->nbody; ++b) {
       if (m->body_rootid[b] == ids.body_id) mju_zero(d->xfrc_applied + 6 * b, 6);
     }
-    for (int r = 0; r < 4; ++r) d->ctrl[ids.actuator_ids[r]] = 0.0;
+    for (int a : ids.actuator_ids) d->ctrl[a] = 0.0;
   }
   return true;
 }

@@ -93,11 +93,12 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     v.body_id = bind.body_id;
     v.qpos_adr = bind.qpos_adr;
     v.qvel_adr = bind.qvel_adr;
-    std::copy(std::begin(bind.actuator_ids), std::end(bind.actuator_ids), v.actuator_ids);
-    std::copy(std::begin(bind.site_ids), std::end(bind.site_ids), v.site_ids);
+    v.actuator_ids = bind.actuator_ids;
+    v.site_ids = bind.site_ids;
+    v.motor_failed.assign(bind.actuator_ids.size(), 0);
     v.cage_geom = bind.cage_geom;
     v.params = bind.params;
-    v.controller = std::make_unique<QballController>(v.params, cfg.gains);
+    v.controller = MakeLowLevelController(cfg.low_level, v.params, cfg.gains);
     v.mocap = std::make_unique<VehicleSensing>(cfg.mocap, cfg.imu, cfg.estimator, v.params.gravity_mps2,
                                                DeriveSeed(scenario_.seed, kMocapSeeds, i),
                                                DeriveSeed(scenario_.seed, kImuSeeds, i),
@@ -142,7 +143,15 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   SafetyBuild();
   pool_ = std::make_unique<ThreadPool>(scenario_.threads);
   parallel_team_ = n >= kParallelTeamMin;
-  if (auto aero = MakeAeroWrenchSource(scenario_)) AddWrenchSource(std::move(aero));  // with an `aero:` section
+  if (auto aero = MakeAeroWrenchSource(scenario_)) {  // with an `aero:` section
+    for (const VehicleRuntime& v : vehicles_) {
+      if (v.params.rotor_count != 4) {
+        throw InputError(scenario_.path + ": aero: the rotor-wake model takes four-rotor vehicles; " + v.name +
+                         " has " + std::to_string(v.params.rotor_count));
+      }
+    }
+    AddWrenchSource(std::move(aero));
+  }
   events_.SetSlots(2 * n);  // per vehicle; a second set for what follows the worlds' step (StepPhysics)
   // acos is decreasing: up.z above cos(crash tilt) by a margin means a tilt below it.
   cos_crash_tilt_ = std::cos(scenario_.crash_tilt_rad) + 1e-6;
@@ -307,7 +316,7 @@ void Simulation::LowLevelTick() {
     VehicleRuntime& v = vehicles_[i];
     v.estimate = v.mocap->Estimate(t, v.truth);
     if (v.crashed || !v.alive) {
-      for (int r = 0; r < 4; ++r) worlds_->set_ctrl(i, r, 0.0);
+      for (int r = 0; r < v.params.rotor_count; ++r) worlds_->set_ctrl(i, r, 0.0);
       return;
     }
     if (!tactic_phase) {
@@ -329,7 +338,7 @@ void Simulation::LowLevelTick() {
     }
     v.controller->Update(v.estimate, SafeSetpoint(i, tactic_phase), dt_ll);
     const auto& u = v.controller->output().u;
-    for (int r = 0; r < 4; ++r) {
+    for (int r = 0; r < v.params.rotor_count; ++r) {
       worlds_->set_ctrl(i, r, v.motor_failed[r] || !std::isfinite(u[r]) ? 0.0 : u[r]);
     }
   }, parallel_team_);
@@ -362,9 +371,9 @@ void Simulation::ApplyFaults() {
       const FaultConfig f = v.faults.front();
       v.faults.erase(v.faults.begin());
       if (f.type == FaultType::kMotorOff) {
-        v.motor_failed[f.motor] = true;
+        v.motor_failed[f.motor] = 1;
       } else {
-        for (bool& m : v.motor_failed) m = true;
+        for (char& m : v.motor_failed) m = 1;
         if (f.type == FaultType::kRemove) TakeOutOfArena(i);
       }
       Event(v.name, "fault", FaultTypeName(f.type) + (f.motor >= 0 ? " motor " + std::to_string(f.motor) : ""));
@@ -376,7 +385,7 @@ void Simulation::ApplyFaults() {
 void Simulation::TakeOutOfArena(int i) {
   VehicleRuntime& v = vehicles_[i];
   v.alive = false;
-  for (bool& m : v.motor_failed) m = true;
+  for (char& m : v.motor_failed) m = 1;
   worlds_->Remove(i);
 }
 
@@ -423,7 +432,7 @@ void Simulation::DeclareLog() {
     for (int k = 0; k < 3; ++k) log_.Number(p + angles[k], [&v, k] { return RollPitchYaw(v.truth.attitude)[k]; });
     for (int k = 0; k < 3; ++k) log_.Number(p + axes[k] + "d_m", [&v, k] { return v.setpoint.position_m[k]; });
     log_.Number(p + "yawd_rad", [&v] { return v.setpoint.yaw_rad; });
-    for (int r = 0; r < 4; ++r) log_.Number(p + "motor" + std::to_string(r), [this, i, r] { return worlds_->ctrl(i, r); });
+    for (int r = 0; r < vehicles_[i].params.rotor_count; ++r) log_.Number(p + "motor" + std::to_string(r), [this, i, r] { return worlds_->ctrl(i, r); });
     log_.Text(p + "mode", [&v] { return v.mode; });
     log_.Number(p + "crashed", [&v] { return v.crashed ? 1.0 : 0.0; });
     // The tactic report: kReportColumns (src/tactic/report.h), NaN where it says nothing.

@@ -61,7 +61,7 @@ const PositionSetpoint& Simulation::SafeSetpoint(int i, bool tactic_phase) {
   VehicleRuntime& v = vehicles_[i];
   v.flown_setpoint = v.setpoint;
   v.deflected = false;
-  const bool failed = v.motor_failed[0] || v.motor_failed[1] || v.motor_failed[2] || v.motor_failed[3];
+  const bool failed = std::any_of(v.motor_failed.begin(), v.motor_failed.end(), [](char f) { return f != 0; });
   if (!v.safety || !scenario_.vehicles[i].safety_enabled || !tactic_phase || !v.airborne || failed) {
     return v.flown_setpoint;
   }
@@ -143,7 +143,7 @@ void Simulation::SafetyTick() {
   ForEachVehicle([this, t, &c](int i) {
     const VehicleRuntime& v = vehicles_[i];
     if (safety_gone_[i]) return;
-    const bool failed = v.motor_failed[0] || v.motor_failed[1] || v.motor_failed[2] || v.motor_failed[3];
+    const bool failed = std::any_of(v.motor_failed.begin(), v.motor_failed.end(), [](char f) { return f != 0; });
     if (failed) {
       predictions_[i] = BallisticPrediction(t, v.estimate.position_m, v.estimate.velocity_mps, c.step_s,
                                             c.Steps(), v.params.gravity_mps2);

@@ -15,7 +15,7 @@
 #include "src/safety/safety_filter.h"
 #include "src/tactic/tactic.h"
 #include "src/vehicle/binding.h"
-#include "src/vehicle/qball_controller.h"
+#include "src/vehicle/low_level_controller.h"
 
 namespace tacsim {
 
@@ -25,8 +25,8 @@ struct VehicleRuntime {
   // Ids in the composed scene (model(), data()): what renders, and what MuJoCo's tools load.
   int body_id = -1;
   int qpos_adr = -1, qvel_adr = -1;
-  int actuator_ids[4] = {-1, -1, -1, -1};
-  int site_ids[4] = {-1, -1, -1, -1};
+  std::vector<int> actuator_ids;          // its N rotors, in the mixer's order (VehicleBinding)
+  std::vector<int> site_ids;
   int cage_geom = -1;
   // Where its physics runs (the scenario's physics_worlds): its own MuJoCo world, or the composed
   // scene shared with the team, in which case these are model() and data() and world_ids are
@@ -35,7 +35,7 @@ struct VehicleRuntime {
   mjData* world_data = nullptr;
   VehicleBinding world_ids;
   VehicleParams params;
-  std::unique_ptr<QballController> controller;
+  std::unique_ptr<LowLevelController> controller;  // chosen by the vehicle's `low_level` name
   std::unique_ptr<VehicleSensing> mocap;  // mocap + IMU + onboard estimator
   std::unique_ptr<Tactic> tactic;
   std::vector<std::string> diag_names;
@@ -47,7 +47,7 @@ struct VehicleRuntime {
   bool airborne = false, crashed = false, alive = true;
   double crash_time_s = -1.0;
   double start_z_m = 0.0;                 // COM height at t = 0 (take-off ramp start) [m]
-  bool motor_failed[4] = {false, false, false, false};
+  std::vector<char> motor_failed;         // per rotor (N entries)
   std::vector<FaultConfig> faults;        // pending, sorted by time
   long setpoint_rejections = 0;           // non-finite tactic outputs held
   // Safety layer (src/safety): nullptr filter = opted out or layer off.

@@ -25,8 +25,8 @@ VehicleBinding VehicleBinding::FromModel(const mjModel* m, const std::string& pr
   const int jnt = m->body_jntadr[v.body_id];
   v.qpos_adr = m->jnt_qposadr[jnt];
   v.qvel_adr = m->jnt_dofadr[jnt];
-  // Rotors: the vehicle's four site actuators, ordered by the site's angle around the body
-  // (+x, +y, -x, -y) to match the mixer's "+" layout.
+  // Rotors: the vehicle's site actuators, ordered by the site's angle around the body from +x
+  // (the Qball's +x, +y, -x, -y).
   std::vector<std::pair<double, int>> rotors;
   for (int a = 0; a < m->nu; ++a) {
     const char* an = mj_id2name(m, mjOBJ_ACTUATOR, a);
@@ -36,15 +36,15 @@ VehicleBinding VehicleBinding::FromModel(const mjModel* m, const std::string& pr
     if (ang < -1e-6) ang += 2 * std::numbers::pi;
     rotors.push_back({ang, a});
   }
-  if (rotors.size() != 4) throw InputError(where + ": expected 4 rotor actuators");
+  const int n = static_cast<int>(rotors.size());
+  if (n < 4 || n > kMaxRotors) {
+    throw InputError(where + ": expected 4 to " + std::to_string(kMaxRotors) + " rotor actuators, found " +
+                     std::to_string(n));
+  }
   std::sort(rotors.begin(), rotors.end());
-  for (int r = 0; r < 4; ++r) {
-    const double expect = r * std::numbers::pi / 2;
-    if (std::fabs(rotors[r].first - expect) > 0.05) {
-      throw InputError(where + ": rotors must be in the '+' layout at +x, +y, -x, -y");
-    }
-    v.actuator_ids[r] = rotors[r].second;
-    v.site_ids[r] = m->actuator_trnid[2 * rotors[r].second];
+  for (int r = 0; r < n; ++r) {
+    v.actuator_ids.push_back(rotors[r].second);
+    v.site_ids.push_back(m->actuator_trnid[2 * rotors[r].second]);
   }
   for (int g = 0; g < m->ngeom; ++g) {
     const char* gn = mj_id2name(m, mjOBJ_GEOM, g);
@@ -59,6 +59,28 @@ VehicleBinding VehicleBinding::FromModel(const mjModel* m, const std::string& pr
   p.yaw_moment_m = std::fabs(m->actuator_gear[6 * a0 + 5] / m->actuator_gear[6 * a0 + 2]);
   p.u_max = m->actuator_ctrlrange[2 * a0 + 1];
   p.gravity_mps2 = -m->opt.gravity[2];
+  p.rotor_count = n;
+  const mjtNum* com = m->body_ipos + 3 * v.body_id;  // the COM in the body frame
+  for (int r = 0; r < n; ++r) {
+    const int a = v.actuator_ids[r], s = v.site_ids[r];
+    const char* an = mj_id2name(m, mjOBJ_ACTUATOR, a);
+    if (m->actuator_gainprm[a * mjNGAIN] != p.thrust_gain_n || m->actuator_ctrlrange[2 * a + 1] != p.u_max) {
+      throw InputError(where + ": rotor actuator '" + an + "' has another gainprm or ctrlrange than '" +
+                       mj_id2name(m, mjOBJ_ACTUATOR, a0) + "' (the mixer takes one thrust gain)");
+    }
+    if (m->actuator_gear[6 * a + 2] == 0.0) {
+      throw InputError(where + ": rotor actuator '" + std::string(an) + "' has no thrust (gear[2] = 0)");
+    }
+    Rotor& rotor = p.rotors[r];
+    rotor.x_m = m->site_pos[3 * s] - com[0];
+    rotor.y_m = m->site_pos[3 * s + 1] - com[1];
+    rotor.yaw_moment_m = m->actuator_gear[6 * a + 5] / m->actuator_gear[6 * a + 2];
+  }
+  for (int r = n; r < kMaxRotors; ++r) p.rotors[r] = Rotor{};
+  if (!AllocationFullRank(p)) {
+    throw InputError(where + ": the rotor layout cannot make every roll, pitch and yaw torque "
+                     "(its allocation matrix is rank-deficient: check the rotor sites and the gear's yaw signs)");
+  }
   return v;
 }
 

@@ -18,7 +18,7 @@ double WrapPi(double a) {
 }  // namespace
 
 QballController::QballController(const VehicleParams& params, const QballGains& gains)
-    : params_(params), gains_(gains) {}
+    : params_(params), gains_(gains), mixer_(params) {}
 
 void QballController::Reset() {
   out_ = ControllerOutput{};
@@ -98,7 +98,7 @@ bool QballController::Update(const RigidBodyState& s, const PositionSetpoint& sp
   const double tau_y = j[1] * (gains_.att_kp * (pitch_ref - pitch) - gains_.att_kd * s.body_rate_radps.y());
   const double tau_z = j[2] * (gains_.yaw_kp * WrapPi(sp.yaw_rad - yaw) - gains_.yaw_kd * s.body_rate_radps.z());
 
-  const MixerOutput mix = Mix(params_, thrust, tau_x, tau_y, tau_z);
+  const MixerOutput mix = mixer_.Mix(thrust, tau_x, tau_y, tau_z);
   out_.u = mix.u;
   out_.saturated = mix.saturated;
   out_.thrust_n = thrust;

@@ -3,7 +3,8 @@
 //   X / Y position PID (setpoint-weighted, derivative on velocity) -> acceleration command
 //     -> roll / pitch references (small-angle, rotated by yaw, tilt-limited)
 //   yaw PD, roll / pitch PD on the attitude error and the body rates -> torques
-//   mixer with saturation (src/vehicle/mixer.h)
+//   mixer with saturation (src/vehicle/mixer.h): any rotor layout the model has
+// The first LowLevelController (src/vehicle/low_level_controller.h), registered as "qball_cascade".
 // Pure class: no MuJoCo types, no I/O; Update() never throws and never emits NaN (PX4's
 // PositionControl pattern: a non-finite input makes Update() return false and output zero thrust
 // only if there is no previous valid setpoint, otherwise the last valid setpoint is held).
@@ -16,8 +17,8 @@
 #ifndef TACSIM_SRC_VEHICLE_QBALL_CONTROLLER_H_
 #define TACSIM_SRC_VEHICLE_QBALL_CONTROLLER_H_
 
-#include <array>
 
+#include "src/vehicle/low_level_controller.h"
 #include "src/vehicle/mixer.h"
 #include "src/vehicle/state.h"
 
@@ -57,24 +58,16 @@ struct QballGains {
 // absent keeps g's value. Errors name file, line and key (src/yaml/yaml_reader.h).
 void ReadQballGains(YamlMap& m, QballGains* g);
 
-struct ControllerOutput {
-  std::array<double, 4> u{};     // motor commands [0, u_max]
-  double thrust_n = 0.0;         // collective thrust requested [N]
-  double roll_ref_rad = 0.0;
-  double pitch_ref_rad = 0.0;
-  bool saturated = false;
-};
-
-class QballController {
+class QballController : public LowLevelController {
  public:
   QballController(const VehicleParams& params, const QballGains& gains);
 
   // One low-level tick of dt_s [s]: state estimate + setpoint -> motor commands.
   // Returns false (and holds the last valid setpoint, or commands zero thrust before any) when the
   // setpoint or the state is not finite.
-  bool Update(const RigidBodyState& state, const PositionSetpoint& setpoint, double dt_s);
-  const ControllerOutput& output() const { return out_; }
-  void Reset();
+  bool Update(const RigidBodyState& state, const PositionSetpoint& setpoint, double dt_s) override;
+  const ControllerOutput& output() const override { return out_; }
+  void Reset() override;
 
   const VehicleParams& params() const { return params_; }
   const QballGains& gains() const { return gains_; }
@@ -85,6 +78,7 @@ class QballController {
 
   VehicleParams params_;
   QballGains gains_;
+  Mixer mixer_;
   ControllerOutput out_;
   PositionSetpoint last_setpoint_;
   bool has_setpoint_ = false;

@@ -178,7 +178,7 @@ TEST_F(CliTest, InvalidMjcf) {
                    {"a.yaml:10", "vehicles.0.model", "broken.xml", "invalid MJCF"});
   Write("norotor.xml", "<mujoco><worldbody><body name='b'><freejoint/><geom size='0.1'/></body></worldbody></mujoco>\n");
   ExpectInputError(Write("b.yaml", std::string(kValid) + "    model: norotor.xml\n"), "",
-                   {"b.yaml:10", "vehicles.0.model", "4 site actuators"});
+                   {"b.yaml:10", "vehicles.0.model", "4 to 8 site actuators"});
   // World files that are not MJCF: plain text, another XML dialect, unclosed tags.
   Write("text.xml", "this is not xml\n");
   ExpectInputError(Write("c.yaml", WithLine(2, "world: text.xml")), "", {"c.yaml:2", "world", "text.xml", "XML"});

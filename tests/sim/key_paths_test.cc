@@ -206,6 +206,9 @@ TEST(KeyPathsTest, EveryKeyOfTheSchemaAppliesOrFails) {
       // An enumeration whose every other value needs companion keys (role: follower needs
       // leader_index) is covered when the cases themselves read two or more of its values.
       if (!took && r.kind == Kind::kString) took = values_seen[Folded(r.path)].size() >= 2;
+      // An enumeration with one valid value (one registered low-level controller) has nothing
+      // to switch to; its invalid values are still checked below.
+      if (!took && r.kind == Kind::kString && r.allowed.size() == 1 && r.allowed[0] == r.value_text) took = true;
       EXPECT_TRUE(took) << r.path << " (" << r.KindName() << ", now " << r.value_text
                         << "): no valid --set took effect; tried" << tried;
 

@@ -22,7 +22,7 @@ MjModelPtr LoadFile(const std::string& path) {
 MjModelPtr LoadText(const std::string& xml) { return LoadModelFromString(xml, "m.xml"); }
 
 // A point-mass vehicle "v/" with rotor sites at the given angles [deg] around the body, listed in
-// that order as actuators.
+// that order as actuators; spin directions alternate around the body (yaw -0.03, +0.03, ...).
 std::string Quad(const std::array<int, 4>& deg_order, const std::string& prefix = "v/") {
   std::string sites, acts;
   for (int k = 0; k < 4; ++k) {
@@ -31,7 +31,8 @@ std::string Quad(const std::array<int, 4>& deg_order, const std::string& prefix 
     sites += "<site name='" + n + "' pos='" + std::to_string(0.2 * std::cos(a)) + " " +
              std::to_string(0.2 * std::sin(a)) + " 0'/>";
     acts += "<general name='" + prefix + "m" + std::to_string(k) + "' site='" + n +
-            "' gear='0 0 1 0 0 0.03' gainprm='100' ctrlrange='0 0.04' ctrllimited='true'/>";
+            "' gear='0 0 1 0 0 " + (deg_order[k] / 90 % 2 == 0 ? "-0.03" : "0.03") +
+            "' gainprm='100' ctrlrange='0 0.04' ctrllimited='true'/>";
   }
   return "<mujoco><worldbody><body name='" + prefix + "base' pos='0 0 1'><freejoint/>"
          "<geom name='" + prefix + "cage' type='sphere' size='0.1' mass='2'/>" + sites +
@@ -83,10 +84,11 @@ std::string BindError(const std::string& xml, const std::string& prefix) {
 
 TEST(VehicleBinding, RejectsWhatTheMixerCannotFly) {
   EXPECT_EQ(BindError(Quad({0, 90, 180, 270}), "w/"), "m.xml: composed scene has no body for w");
-  EXPECT_EQ(BindError(Quad({45, 135, 225, 315}), "v/"), "m.xml: rotors must be in the '+' layout at +x, +y, -x, -y");
+  // An X flies (its own allocation matrix, tests/vehicle/allocation_test.cc).
+  EXPECT_EQ(BindError(Quad({45, 135, 225, 315}), "v/"), "");
   std::string three = Quad({0, 90, 180, 270});
   three.erase(three.rfind("<general"), three.rfind("</actuator>") - three.rfind("<general"));
-  EXPECT_EQ(BindError(three, "v/"), "m.xml: expected 4 rotor actuators");
+  EXPECT_EQ(BindError(three, "v/"), "m.xml: expected 4 to 8 rotor actuators, found 3");
 }
 
 }  // namespace

@@ -4,21 +4,27 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace tacsim {
 namespace {
 
-std::array<double, 4> Thrusts(const VehicleParams& p, const MixerOutput& m) {
-  std::array<double, 4> f;
-  for (int i = 0; i < 4; ++i) f[i] = p.thrust_gain_n * m.u[i];
+std::array<double, kMaxRotors> Thrusts(const VehicleParams& p, const MixerOutput& m) {
+  std::array<double, kMaxRotors> f{};
+  for (int i = 0; i < p.rotor_count; ++i) f[i] = p.thrust_gain_n * m.u[i];
   return f;
+}
+
+// The commands of the vehicle's rotors (the rest of MixerOutput::u is unused).
+std::vector<double> Used(const VehicleParams& p, const MixerOutput& m) {
+  return std::vector<double>(m.u.begin(), m.u.begin() + p.rotor_count);
 }
 
 TEST(MixerTest, HoverThrustEqualsWeightWithEqualCommands) {
   VehicleParams p;
   const double w = p.mass_kg * p.gravity_mps2;
   const MixerOutput m = Mix(p, w, 0, 0, 0);
-  for (double u : m.u) EXPECT_NEAR(u, p.HoverCommand(), 1e-12);
+  for (double u : Used(p, m)) EXPECT_NEAR(u, p.HoverCommand(), 1e-12);
   EXPECT_NEAR(Wrench(p, Thrusts(p, m))[0], w, 1e-9);
   EXPECT_FALSE(m.saturated);
   // Hover command of the Qball: 1.4 kg * 9.81 / (4 * 120 N) = 0.0286 (models/qball_x4.xml).
@@ -68,7 +74,7 @@ TEST(MixerTest, SaturationRespectedAndRollPitchKeptBeforeYaw) {
   VehicleParams p;
   // A large yaw request at hover collective: commands stay in range, roll torque is kept exactly.
   const MixerOutput m = Mix(p, 13.7, 0.4, 0.0, 5.0);
-  for (double u : m.u) {
+  for (double u : Used(p, m)) {
     EXPECT_GE(u, 0.0);
     EXPECT_LE(u, p.u_max);
   }
@@ -79,16 +85,16 @@ TEST(MixerTest, SaturationRespectedAndRollPitchKeptBeforeYaw) {
   EXPECT_LT(w[3], 5.0);
   // Beyond the maximum collective everything clips at u_max.
   const MixerOutput big = Mix(p, 1000, 0, 0, 0);
-  for (double u : big.u) EXPECT_DOUBLE_EQ(u, p.u_max);
+  for (double u : Used(p, big)) EXPECT_DOUBLE_EQ(u, p.u_max);
 }
 
 TEST(MixerTest, NonFiniteInputGivesZeroNotNaN) {
   VehicleParams p;
   for (double bad : {NAN, INFINITY}) {
     const MixerOutput m = Mix(p, bad, 0, 0, 0);
-    for (double u : m.u) EXPECT_EQ(u, 0.0);
+    for (double u : Used(p, m)) EXPECT_EQ(u, 0.0);
     const MixerOutput m2 = Mix(p, 13, 0, bad, 0);
-    for (double u : m2.u) EXPECT_TRUE(std::isfinite(u));
+    for (double u : Used(p, m2)) EXPECT_TRUE(std::isfinite(u));
   }
 }
 

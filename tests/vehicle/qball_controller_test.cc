@@ -14,8 +14,8 @@ namespace {
 struct TestQuad {
   VehicleParams p;
   RigidBodyState s;
-  std::array<double, 4> thrust{};
-  void Step(const std::array<double, 4>& u, double dt) {
+  std::array<double, kMaxRotors> thrust{};
+  void Step(const std::array<double, kMaxRotors>& u, double dt) {
     for (int i = 0; i < 4; ++i) thrust[i] += (p.thrust_gain_n * u[i] - thrust[i]) * dt * 15.0;
     const auto w = Wrench(p, thrust);
     const Eigen::Vector3d f = s.attitude * Eigen::Vector3d(0, 0, w[0]) - Eigen::Vector3d(0, 0, p.mass_kg * p.gravity_mps2);
@@ -53,7 +53,7 @@ TEST(QballControllerTest, HoverThrustEqualsWeightAtEquilibrium) {
   sp.position_m = {0, 0, 1};
   ASSERT_TRUE(c.Update(s, sp, 0.005));
   EXPECT_NEAR(c.output().thrust_n, p.mass_kg * p.gravity_mps2, 1e-9);
-  for (double u : c.output().u) EXPECT_NEAR(u, p.HoverCommand(), 1e-12);
+  for (int i = 0; i < p.rotor_count; ++i) EXPECT_NEAR(c.output().u[i], p.HoverCommand(), 1e-12);
 }
 
 TEST(QballControllerTest, TiltLimitHeldForLargeStep) {
