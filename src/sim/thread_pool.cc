@@ -48,6 +48,7 @@ void ThreadPool::ForEach(int n, const std::function<void(int)>& f) {
     for (int i = 0; i < n; ++i) f(i);
     return;
   }
+  dispatches_.fetch_add(1, std::memory_order_relaxed);
   n_ = n;
   f_ = &f;
   pending_.store(size_ - 1, std::memory_order_relaxed);

@@ -35,6 +35,9 @@ class ThreadPool {
   static int Resolve(int threads);
 
   void ForEach(int n, const std::function<void(int)>& f);
+  // ForEach calls handed to the workers (more than one thread, n > 1), over every pool in the
+  // process: a test hook that tells a parallel run from a serial one.
+  static long Dispatches() { return dispatches_.load(std::memory_order_relaxed); }
 
  private:
   void Worker(int w);
@@ -51,6 +54,7 @@ class ThreadPool {
   bool stop_ = false;                // under mu_
   int n_ = 0;
   const std::function<void(int)>* f_ = nullptr;
+  static inline std::atomic<long> dispatches_{0};
 };
 
 }  // namespace tacsim

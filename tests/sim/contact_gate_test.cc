@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
+#include <vector>
 #include <string>
 
 namespace tacsim {
@@ -104,6 +107,62 @@ TEST(ContactGate, Rk4StepsAreTheSameAsWithContactsAlwaysOn) {
   EXPECT_GT(off, 50);  // gated while it fell
   for (int k = 0; k < gated.m->nq; ++k) EXPECT_EQ(gated.d->qpos[k], always.d->qpos[k]) << k;
   EXPECT_LT(gated.d->qpos[gated.qpos + 2], 0.2);  // it did land
+}
+
+// The RK4 allowance, where it matters: poses with one foot pointing straight down (so the gate's
+// bounding sphere about the root is tight: the foot is as low as the bound says), with vertical
+// speeds and motor thrusts. RK4's later stages sit where the stage velocities (the start velocity
+// plus what the step's acceleration adds) carry the vehicle: a few micrometres lower than |v| dt
+// at 1 kHz under gravity. Half the poses lie in the band just above where a gate counting only
+// |v| dt (the Euler rule: the same gate on the model set to Euler) would switch contacts off, the
+// other half above the RK4 allowance. One step from each pose, gated and with contacts always on,
+// must agree bit for bit; above the allowance the gate does switch contacts off.
+TEST(ContactGate, Rk4AllowanceCoversTheStagesOverManyPosesNearTheFloor) {
+  World gated(kQball), always(kQball), euler(kQball);
+  gated.m->opt.integrator = always.m->opt.integrator = mjINT_RK4;
+  euler.m->opt.integrator = mjINT_EULER;
+  const ContactGate gate(gated.m, gated.d, gated.body, gated.qpos, gated.qvel);
+  // foot0 sits at (0.15, 0, -0.078) in the body: pitching by atan2(0.15, 0.078) about y puts it
+  // straight below the root.
+  const double pitch_down = std::atan2(0.15, 0.078);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), vz(-2.0, 0.5);
+  int band = 0, above = 0, above_off = 0, band_off = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double v = vz(rng), pitch = pitch_down + 0.002 * (unit(rng) - 0.5);
+    std::vector<double> ctrl(gated.m->nu);
+    for (double& c : ctrl) c = unit(rng) * gated.m->actuator_ctrlrange[1];  // anywhere in the motors' range
+    // The lowest root height the Euler rule allows for this pose and speed, by bisection.
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 40; ++it) {  // 1 m / 2^40: 1e-12 m
+      const double mid = 0.5 * (lo + hi);
+      euler.Place(mid, 0.0, pitch, v);
+      (gate.ContactsImpossible(euler.m, euler.d) ? hi : lo) = mid;
+    }
+    const bool in_band = trial % 2 == 0;
+    // The band: the first 10 um above it, where the stages' extra travel lies. Above: beyond the
+    // allowance (10 m/s x 1 ms = 1 cm).
+    const double z = hi + (in_band ? 1e-5 * unit(rng) : 0.011 + 0.01 * unit(rng));
+    for (World* w : {&gated, &always}) {
+      w->Place(z, 0.0, pitch, v);
+      // Thrust now: the motor filter's state (120 N per unit, up to 6 N a rotor), and its command.
+      for (int a = 0; a < w->m->nu; ++a) w->d->ctrl[a] = w->d->act[a] = ctrl[a];
+    }
+    gate.Apply(gated.m, gated.d);
+    const bool contacts_off = gated.m->opt.disableflags & mjDSBL_CONTACT;
+    (in_band ? band : above) += 1;
+    (in_band ? band_off : above_off) += contacts_off;
+    mj_step(gated.m, gated.d);
+    mj_step(always.m, always.d);
+    bool same = true;
+    for (int k = 0; k < gated.m->nq; ++k) same = same && gated.d->qpos[k] == always.d->qpos[k];
+    for (int k = 0; k < gated.m->nv; ++k) same = same && gated.d->qvel[k] == always.d->qvel[k];
+    EXPECT_TRUE(same) << "trial " << trial << ": z " << z << " vz " << v << (in_band ? " (band)" : " (above)")
+                      << ", contacts " << (contacts_off ? "off" : "on");
+  }
+  std::printf("gated: %d of %d poses in the band, %d of %d above the allowance\n", band_off, band, above_off, above);
+  EXPECT_EQ(band_off, 0);
+  EXPECT_EQ(above_off, above);
 }
 
 TEST(ContactGate, KeepsContactsTheModelDisablesItself) {

@@ -1,6 +1,7 @@
 // The thread pool changes nothing: one multi-vehicle run (radio with latency and loss, safety
 // layer, aero, a failing vehicle) at 1, 2 and 3 threads writes the same log.csv, events.csv and
-// metrics.json, byte for byte (metrics.json without its measured wall-clock figures).
+// metrics.json, byte for byte (metrics.json without its measured wall-clock figures), and the
+// pool did run it (its dispatch count, ThreadPool::Dispatches), from 16 vehicles on and not below.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,10 +46,9 @@ std::string WithoutWallClock(const std::string& json) {
 // target on a circle tight enough for the safety layer to act, broadcasting over a lossy radio
 // with latency (the tactics then run in parallel as well), aero on, and one vehicle losing
 // every motor mid-run.
-std::string TeamYaml(int threads) {
-  constexpr int kN = 16;
+std::string TeamYaml(int threads, int kN = 16, double duration_s = 4) {
   std::ostringstream y;
-  y << "name: threads\nworld: worlds/field.xml\nduration_s: 4\nseed: 5\nthreads: " << threads << "\n"
+  y << "name: threads\nworld: worlds/field.xml\nduration_s: " << duration_s << "\nseed: 5\nthreads: " << threads << "\n"
     << "flight: {altitude_m: 1.0, takeoff_s: 1}\n"
     << "target: {motion: line, position_m: [0, 0, 0], velocity_mps: [0.1, 0, 0]}\n"
     << "comms: {latency_s: 0.1, loss_prob: 0.2}\n"
@@ -63,18 +63,33 @@ std::string TeamYaml(int threads) {
   return y.str();
 }
 
+Scenario Team(int threads, int n = 16, double duration_s = 4) {
+  const std::string file = std::string(TACSIM_SOURCE_DIR) + "/scenes/threads.yaml";
+  return ParseScenario(LoadYamlString(TeamYaml(threads, n, duration_s), file), file);
+}
+
 struct Outputs {
   std::string log, events, metrics;
+  long dispatches;  // ForEach calls the pool handed to its workers during the run
 };
 
 Outputs RunWith(int threads, const fs::path& dir) {
-  const std::string file = std::string(TACSIM_SOURCE_DIR) + "/scenes/threads.yaml";
-  const Scenario sc = ParseScenario(LoadYamlString(TeamYaml(threads), file), file);
+  const Scenario sc = Team(threads);
   EXPECT_EQ(Simulation(sc, MakeTactic).threads(), threads);
   RunOptions o;
   o.out_dir = dir.string();
+  const long before = ThreadPool::Dispatches();
   RunToDirectory(sc, MakeTactic, o);
-  return {ReadFile(dir / "log.csv"), ReadFile(dir / "events.csv"), WithoutWallClock(ReadFile(dir / "metrics.json"))};
+  return {ReadFile(dir / "log.csv"), ReadFile(dir / "events.csv"), WithoutWallClock(ReadFile(dir / "metrics.json")),
+          ThreadPool::Dispatches() - before};
+}
+
+// Pool dispatches of a run of n vehicles for duration_s at `threads`.
+long DispatchesOf(int threads, int n, double duration_s) {
+  Simulation sim(Team(threads, n, duration_s), MakeTactic);
+  const long before = ThreadPool::Dispatches();
+  sim.Run();
+  return ThreadPool::Dispatches() - before;
 }
 
 TEST(ThreadsTest, AnyThreadCountWritesTheSameOutputs) {
@@ -86,13 +101,24 @@ TEST(ThreadsTest, AnyThreadCountWritesTheSameOutputs) {
   EXPECT_NE(one.events.find("packet_received"), std::string::npos);
   EXPECT_NE(one.events.find(",safety,"), std::string::npos);
   EXPECT_NE(one.events.find(",crash,"), std::string::npos);
+  EXPECT_EQ(one.dispatches, 0);
   for (int threads : {2, 3}) {
     const Outputs many = RunWith(threads, d / std::string("t").append(std::to_string(threads)));
+    // The pool did run: several dispatches per physics step (4 s at 1 kHz).
+    EXPECT_GT(many.dispatches, 4000) << threads << " threads";
     EXPECT_TRUE(many.log == one.log) << threads << " threads: log.csv differs from 1 thread's";
     EXPECT_TRUE(many.events == one.events) << threads << " threads: events.csv differs from 1 thread's";
     EXPECT_EQ(many.metrics, one.metrics) << threads << " threads";
   }
   fs::remove_all(d);
+}
+
+// The team size where the runner goes parallel: 15 vehicles run serially whatever the thread
+// count, 16 on the pool. (So the test above, at 16, compares a parallel run with a serial one.)
+TEST(ThreadsTest, TheTeamGoesOnThePoolFromSixteenVehicles) {
+  EXPECT_EQ(DispatchesOf(2, 15, 1.2), 0);
+  EXPECT_GT(DispatchesOf(2, 16, 1.2), 1200);  // at least one per physics step
+  EXPECT_EQ(DispatchesOf(1, 16, 1.2), 0);     // one thread: nothing handed over
 }
 
 // The key is validated like every other: a count out of range or not an integer names the
