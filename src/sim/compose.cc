@@ -71,6 +71,56 @@ std::string VecText(const double* v, int n) {
 }
 
 // MuJoCo's compiler messages span several lines; one line reads better after "file: key: ".
+// MuJoCo reads a file's angles in degrees unless its <compiler angle="radian"> says otherwise; the
+// composed scene is compiled in radians (the unit of the vehicle models, whose angles it copies).
+// A world file in degrees (MuJoCo's default) has its angle-valued attributes converted here, so a
+// wall written euler="0 0 30" stays turned by 30 degrees: euler, axisangle's angle, and the range,
+// ref and springref of hinge and ball joints (a joint's type from a default class is not looked
+// up: such a joint with angles in a degree world is an input error).
+std::string AngleText(const double* v, int n) {
+  std::ostringstream s;
+  s.precision(17);
+  for (int i = 0; i < n; ++i) s << (i ? " " : "") << v[i];
+  return s.str();
+}
+
+void ScaleAngles(XMLElement* e, const char* attr, int n, int first) {
+  const char* text = e->Attribute(attr);
+  if (!text) return;
+  double v[4] = {0, 0, 0, 0};
+  SplitVec(text, v, n);
+  for (int i = first; i < n; ++i) v[i] *= 3.14159265358979323846 / 180.0;
+  e->SetAttribute(attr, AngleText(v, n).c_str());
+}
+
+bool InChildclass(const XMLElement* e) {
+  for (const XMLNode* p = e->Parent(); p && p->ToElement(); p = p->Parent()) {
+    if (p->ToElement()->Attribute("childclass")) return true;
+  }
+  return false;
+}
+
+void WorldAnglesToRadians(XMLElement* e, const std::string& world_path) {
+  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    ScaleAngles(c, "euler", 3, 0);
+    ScaleAngles(c, "axisangle", 4, 3);
+    if (std::strcmp(c->Name(), "joint") == 0 && (c->Attribute("range") || c->Attribute("ref") || c->Attribute("springref"))) {
+      const char* type = c->Attribute("type");
+      if (!type && (c->Attribute("class") || InChildclass(c))) {
+        throw InputError(world_path + ": joint '" + (c->Attribute("name") ? c->Attribute("name") : "") +
+                         "': angles in degrees with the joint type from a default class; give the joint its "
+                         "type, or write the world in radians (<compiler angle=\"radian\"/>)");
+      }
+      if (!type || std::strcmp(type, "hinge") == 0 || std::strcmp(type, "ball") == 0) {
+        ScaleAngles(c, "range", 2, 0);
+        ScaleAngles(c, "ref", 1, 0);
+        ScaleAngles(c, "springref", 1, 0);
+      }
+    }
+    WorldAnglesToRadians(c, world_path);
+  }
+}
+
 std::string OneLine(const char* error) {
   std::string out;
   for (const char* c = error; *c; ++c) {
@@ -106,6 +156,8 @@ std::string ComposeScene(const Scenario& sc, SceneUse use, const std::set<std::s
   root->SetAttribute("model", sc.name.c_str());
 
   XMLElement* compiler = ChildOrCreate(&world, root, "compiler");
+  const char* angle = compiler->Attribute("angle");
+  if (!angle || std::strcmp(angle, "radian") != 0) WorldAnglesToRadians(root, sc.world_path);
   compiler->SetAttribute("angle", "radian");
   compiler->SetAttribute("autolimits", "true");
   XMLElement* option = ChildOrCreate(&world, root, "option");

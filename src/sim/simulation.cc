@@ -181,6 +181,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     v.estimate = v.truth;
     v.setpoint.position_m = v.truth.position_m;
     v.setpoint.yaw_rad = RollPitchYaw(v.truth.attitude)[2];
+    v.flown_setpoint = v.setpoint;  // the first log row (before the first low-level tick): no deflection
   }
 }
 

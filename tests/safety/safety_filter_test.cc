@@ -76,6 +76,20 @@ double MinDistance(const ClosedLoopPredictor& pred, const Eigen::Vector2d& p0, c
   return d;
 }
 
+// The least deflection of the setpoint s that keeps every sample at least `radius` from q, by
+// brute force over a 1 cm grid of deflections up to 4 m.
+double LeastDeflection(const ClosedLoopPredictor& pred, const Eigen::Vector2d& p0, const Eigen::Vector2d& s,
+                       const Eigen::Vector2d& q, double radius) {
+  double best = 1e9;
+  for (double dx = -4.0; dx <= 4.0; dx += 0.01) {
+    for (double dy = -4.0; dy <= 4.0; dy += 0.01) {
+      if (std::hypot(dx, dy) >= best) continue;
+      if (MinDistance(pred, p0, s + Eigen::Vector2d(dx, dy), q) >= radius) best = std::hypot(dx, dy);
+    }
+  }
+  return best;
+}
+
 TEST(SafetyFilter, UntriggeredReturnsTheSetpointBitForBit) {
   Scene sc;
   sc.table.Offer(0, Hovering(0.0, {5.0, 5.0, 0.8}));
@@ -170,20 +184,46 @@ TEST(SafetyFilter, DeflectionKeepsTheRadiusAndIsNoLargerThanABruteForceOptimum) 
   EXPECT_GE(kept, sc.config.radius_m - 1e-6);
   // The least deflection that keeps the radius, by brute force over a 1 cm grid: the QP's
   // half-planes are conservative, so it may need more, but not much more here.
-  double best = 1e9;
-  for (double dx = -4.0; dx <= 4.0; dx += 0.01) {
-    for (double dy = -4.0; dy <= 4.0; dy += 0.01) {
-      if (std::hypot(dx, dy) >= best) continue;
-      const Eigen::Vector2d c = nominal.position_m.head<2>() + Eigen::Vector2d(dx, dy);
-      if (MinDistance(f.predictor(), p0, c, obstacle.head<2>()) >= sc.config.radius_m) best = std::hypot(dx, dy);
-    }
-  }
+  const double best = LeastDeflection(f.predictor(), p0, nominal.position_m.head<2>(), obstacle.head<2>(),
+                                      sc.config.radius_m);
   const double used = (s - nominal.position_m.head<2>()).norm();
   EXPECT_GE(used, best - 0.015);
   EXPECT_LE(used, 1.6 * best);
   // Deflected setpoints are pure position setpoints (the model has no feed-forward).
   EXPECT_EQ(r.setpoint.velocity_ff_mps.head<2>(), Eigen::Vector2d::Zero());
   EXPECT_EQ(r.setpoint.position_m.z(), nominal.position_m.z());
+}
+
+// The second (re-linearising) QP pass, in the case its comment names: a nominal path straight
+// through the obstacle. Linearised around the nominal, the samples past the obstacle get the
+// side-step normal and those before it a normal pointing back along the path, so the first
+// pass's deflection is far from the least one that keeps the radius; the second pass re-chooses
+// the half-planes around the deflected prediction. Over obstacles at several offsets from the
+// path, the deflection stays within 30 % of a brute-force optimum (1 cm grid; two passes: 1.15-
+// 1.22x) and keeps the radius.
+TEST(SafetyFilter, SecondPassRelinearisesANominalThroughTheObstacle) {
+  const Eigen::Vector2d p0(-1.0, 0.0);
+  const PositionSetpoint nominal = At(3.0, 0.0);
+  for (double offset : {0.0, 0.05, 0.1, 0.2, 0.3}) {
+    Scene sc;
+    const Eigen::Vector3d obstacle(1.2, offset, 0.8);
+    sc.table.Offer(0, Hovering(0.0, obstacle));
+    SafetyFilter f(sc.config, PlantModel{}, 1);
+    // The nominal's samples (0.1 s apart) pass within a few cm of the offset: through the cage.
+    ASSERT_LT(MinDistance(f.predictor(), p0, nominal.position_m.head<2>(), obstacle.head<2>()), offset + 0.05);
+    const SafetyResult r = f.Filter(0.0, {p0.x(), p0.y(), 0.8}, {0, 0, 0}, nominal, sc.table, sc.obstacles, sc.names);
+    ASSERT_TRUE(r.deflected);
+    const Eigen::Vector2d s = r.setpoint.position_m.head<2>();
+    const double kept = MinDistance(f.predictor(), p0, s, obstacle.head<2>());
+    const double best = LeastDeflection(f.predictor(), p0, nominal.position_m.head<2>(), obstacle.head<2>(),
+                                        sc.config.radius_m);
+    const double used = (s - nominal.position_m.head<2>()).norm();
+    std::printf("obstacle %.2f m off the path: deflection %.3f m (%.2fx the least, %.3f m), kept %.3f m\n", offset,
+                used, used / best, best, kept);
+    EXPECT_TRUE(std::isfinite(used) && std::isfinite(kept));
+    EXPECT_GE(kept, sc.config.radius_m - 1e-6) << offset;
+    EXPECT_LE(used, 1.3 * best) << offset;  // one pass: 1.3-1.6x for offsets up to 0.2 m
+  }
 }
 
 TEST(SafetyFilter, HeadOnBothPassToTheirRightSoTheyNeverMirror) {
