@@ -4,6 +4,11 @@ include(GoogleTest)
 # The tactic test harness (tests/harness/tactic_harness.h), linked into every test program.
 add_library(tacsim_test_harness STATIC harness/tactic_harness.cc)
 target_link_libraries(tacsim_test_harness PUBLIC tacsim_controllers)
+# Any MuJoCo warning fails the test that raised it (tests/harness/mujoco_warnings.h): an object
+# library, so its handler is in every test program whether or not the program names it.
+add_library(tacsim_mujoco_warnings OBJECT harness/mujoco_warnings.cc)
+target_link_libraries(tacsim_mujoco_warnings PUBLIC mujoco::mujoco GTest::gtest)
+target_include_directories(tacsim_mujoco_warnings PUBLIC "${PROJECT_SOURCE_DIR}")
 
 # One GoogleTest program per folder of tests/ (mirroring src/ and controllers/).
 file(GLOB TACSIM_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
@@ -13,7 +18,7 @@ foreach(dir ${TACSIM_TEST_DIRS})
     file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${dir}/*_test.cc")
     if(srcs)
       add_executable(${name}_test ${srcs})
-      target_link_libraries(${name}_test PRIVATE tacsim_test_harness GTest::gtest GTest::gtest_main)
+      target_link_libraries(${name}_test PRIVATE tacsim_test_harness tacsim_mujoco_warnings GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_test PRIVATE TACSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
       # tests/sim and tests/plugin run the real CLI binary.
       if(name STREQUAL "sim" OR name STREQUAL "plugin")
@@ -41,8 +46,8 @@ endif()
 
 # Plug-in libraries for tests/plugin (fixture_plugin.cc), one per kind.
 if(TARGET plugin_test)
-  set(kinds good duplicate abi noentry)
-  foreach(i RANGE 1 4)
+  set(kinds good duplicate abi noentry bad)
+  foreach(i RANGE 1 5)
     math(EXPR j "${i} - 1")
     list(GET kinds ${j} kind)
     add_library(fixture_${kind} MODULE plugin/fixture_plugin.cc)

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -104,6 +105,45 @@ TEST(PluginLoad, OtherAbiIsAnInputError) {
 TEST(PluginLoad, MissingEntryPointIsAnInputError) {
   const std::string e = LoadError(Fixture("fixture_noentry"));
   EXPECT_NE(e.find("no exported symbol 'tacsim_plugin_entry'"), std::string::npos) << e;
+}
+
+// The loader's other refusals, each from a library that is a plug-in in every other respect: a
+// null registration function, a registration that throws, one name registered twice, and every
+// field of the ABI check (the C++ ABI, the string ABI, the size of each interface type). Each is
+// an InputError naming the file, and nothing of the library is registered.
+std::string LoadBad(const std::string& fault) {
+  ::setenv("TACSIM_FIXTURE_FAULT", fault.c_str(), 1);
+  const std::string e = LoadError(Fixture("fixture_bad"));
+  ::unsetenv("TACSIM_FIXTURE_FAULT");
+  return e;
+}
+
+TEST(PluginLoad, NullThrowingAndTwiceRegisteringPluginsAreInputErrors) {
+  RegisterBuiltinTactics();
+  const size_t n = TacticRegistry().size();
+  std::string e = LoadBad("null");
+  EXPECT_NE(e.find("fixture_bad.so"), std::string::npos) << e;
+  EXPECT_NE(e.find("names no registration function"), std::string::npos) << e;
+  e = LoadBad("throws");
+  EXPECT_NE(e.find("fixture_bad.so"), std::string::npos) << e;
+  EXPECT_NE(e.find("registration failed: the fixture refuses"), std::string::npos) << e;
+  e = LoadBad("twice");
+  EXPECT_NE(e.find("fixture_bad.so"), std::string::npos) << e;
+  EXPECT_NE(e.find("'fixture_twice' twice"), std::string::npos) << e;
+  EXPECT_EQ(TacticRegistry().size(), n);
+  EXPECT_EQ(TacticOrigin("fixture_twice"), "");
+}
+
+TEST(PluginLoad, EveryFieldOfTheAbiCheckIsChecked) {
+  for (const char* fault : {"cxx_abi", "string_abi", "observation", "command", "context", "message", "entry"}) {
+    const std::string e = LoadBad(fault);
+    EXPECT_NE(e.find("fixture_bad.so"), std::string::npos) << fault << ": " << e;
+    EXPECT_NE(e.find("built for another tacsim"), std::string::npos) << fault << ": " << e;
+  }
+  // The same library with nothing changed passes the check (and fails later, on its names).
+  const std::string e = LoadBad("");
+  EXPECT_EQ(e.find("built for another tacsim"), std::string::npos) << e;
+  EXPECT_NE(e.find("'fixture_twice' twice"), std::string::npos) << e;
 }
 
 TEST(PluginLoad, MissingOrInvalidFileIsAnInputError) {

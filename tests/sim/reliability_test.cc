@@ -16,6 +16,7 @@
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/run.h"
 #include "src/sim/simulation.h"
+#include "tests/harness/mujoco_warnings.h"
 
 namespace tacsim {
 namespace {
@@ -378,10 +379,15 @@ class InjectingSource : public WrenchSource {
   bool done_ = false;
 };
 
+// In per-vehicle worlds and in one shared world (where MuJoCo's reset wipes both vehicles' state
+// and the runner restores the healthy one's).
 TEST(CrashTest, NonFiniteStateCrashesThatVehicleOnlyAndNoNaNReachesTheMotors) {
+  for (const char* worlds : {"per_vehicle", "shared"})
   for (const bool nan_state : {false, true}) {
-    SCOPED_TRACE(nan_state ? "NaN velocity" : "absurd force");
-    Simulation sim(Load(kTwoProbes, {"duration_s=7"}), MakeTestTactic);
+    SCOPED_TRACE(std::string(nan_state ? "NaN velocity" : "absurd force") + ", physics_worlds " + worlds);
+    // MuJoCo says what it found (and reset) once, at the step the runner redoes.
+    testing::ExpectMujocoWarnings warned("Nan, Inf or huge value in Q");
+    Simulation sim(Load(kTwoProbes, {"duration_s=7", std::string("physics_worlds=") + worlds}), MakeTestTactic);
     sim.SetWrenchSource(std::make_unique<InjectingSource>(nan_state));
     MemoryLog log;
     sim.AddLogSink(&log);
