@@ -32,6 +32,9 @@ const char* kJain = "Jain et al., ICUAS 2019";
 const char* kShi = "Shi et al., Neural-Swarm (ICRA 2020) / Neural-Swarm2 (T-RO 2021)";
 const char* kKiran = "Kiran, Ayanian & Breuer, RSS 2025";
 const char* kFromSummary = "figure from the project's literature summary, not checked in the primary text";
+// Rows that do not count as validation (CalibrationRow::not_validation).
+const char* kOwnFormula = "the model's merged jet is this formula: checks the implementation only";
+const char* kNoWakePasses = "the band reaches 0 %: a model with no wake passes it too";
 
 CalibrationRow Row(std::string quantity, std::string scaling, double measured, double low,
                    double high, double model, std::string source, bool known_deviation,
@@ -198,12 +201,14 @@ std::vector<CalibrationRow> CalibrationRows() {
     const double model = WakeSpeedOverVh(qb, s, 0.0);
     rows.push_back(Row("centreline speed / v_h at s = " + Fmt("%.1f", s) + " l", qscale, meas, lo,
                        hi, model, bsrc, false, "%.3f"));
+    rows.back().not_validation = kOwnFormula;
   }
   for (double s : {3.0, 5.0, 10.0}) {
     const double meas = 0.0767 * (s + 5.817);
     const auto [lo, hi] = Band(meas, meas);
     rows.push_back(Row("half-width / l at s = " + Fmt("%.1f", s) + " l", qscale, meas, lo, hi,
                        HalfWidthOverL(qb, s), bsrc, false, "%.3f"));
+    rows.back().not_validation = kOwnFormula;
   }
   {
     const auto [lo, hi] = Band(1.5, 2.5);
@@ -268,6 +273,9 @@ std::vector<CalibrationRow> CalibrationRows() {
                        "%.1f", 100.0, " %"));
     rows.push_back(Row(q, cscale, f.meas, lo, hi, DownwashForceFraction(cf, f.dz_l), src, f.dev_cf,
                        "%.1f", 100.0, " %"));
+    if (lo <= 0.0) {  // the band reaches 0: a model with no wake at all would pass
+      for (size_t k = rows.size() - 2; k < rows.size(); ++k) rows[k].not_validation = kNoWakePasses;
+    }
   }
 
   // --- Off-axis fall-off.
@@ -313,8 +321,9 @@ std::string CalibrationMarkdown(const std::vector<CalibrationRow>& rows) {
     const double k = pct ? 100.0 : 1.0;
     const char* f = pct ? "%.1f" : "%.2f";
     const std::string band = Fmt(f, std::max(0.0, r.low) * k) + " .. " + Fmt(f, r.high * k);
-    const std::string status = r.within() ? (r.known_deviation ? "within (listed as deviation)" : "within")
-                                          : (r.known_deviation ? "**known deviation**" : "**OUTSIDE**");
+    std::string status = r.within() ? (r.known_deviation ? "within (listed as deviation)" : "within")
+                                    : (r.known_deviation ? "**known deviation**" : "**OUTSIDE**");
+    if (!r.not_validation.empty()) status += " (not validation: " + r.not_validation + ")";
     o << "| " << r.quantity << " | " << r.scaling << " | " << r.measured_text << " | " << r.model_text
       << " | " << ratio << " | " << band << " | " << status << " | " << r.source << " |\n";
   }

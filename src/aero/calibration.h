@@ -67,6 +67,9 @@ struct CalibrationRow {
   double high = 0.0;
   std::string source;      // publication, and whether verified in its text
   bool known_deviation = false;  // the model is outside the band; src/aero/README.md says why
+  // Non-empty: the row does not count as validation, and why (the status column says so): it
+  // compares the model with the formula it implements, or its band is passed by no model at all.
+  std::string not_validation;
   bool within() const { return model >= low && model <= high; }
 };
 

@@ -120,11 +120,19 @@ TEST(Calibration, InflowLawAgainstKiransWakeSpeedsIsAKnownDeviation) {
 TEST(Calibration, TableHasOneRowPerPointAndFlagsMatchTheModel) {
   const std::vector<CalibrationRow> rows = CalibrationRows();
   int deviations = 0;
+  int not_validation = 0;
   for (const CalibrationRow& r : rows) {
-    // A row is flagged as a known deviation exactly when the model is outside its band.
+    // A row is flagged as a known deviation exactly when the model is outside its band, and the
+    // model has a value (a NaN is outside every band, and would pass as a "known deviation").
+    EXPECT_TRUE(std::isfinite(r.model)) << r.quantity << " (" << r.scaling << ")";
+    EXPECT_TRUE(std::isfinite(r.low) && std::isfinite(r.high) && r.low <= r.high) << r.quantity;
     EXPECT_EQ(r.known_deviation, !r.within()) << r.quantity << " (" << r.scaling << ")";
     deviations += r.known_deviation;
+    not_validation += !r.not_validation.empty();
   }
+  // Bauersfeld's centreline speed (5) and half-width (3) are the model's own formula; the 10.9 l
+  // force band (0-5 %) is passed by a model with no wake (Qball and Crazyflie).
+  EXPECT_EQ(not_validation, 10);
   EXPECT_GE(rows.size(), 40u);
   EXPECT_EQ(deviations, 11);
   const std::string md = CalibrationMarkdown(rows);
