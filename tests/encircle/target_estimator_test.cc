@@ -1,4 +1,5 @@
 #include "controllers/encircle/target_estimator.h"
+#include "tests/nan_aware.h"
 
 #include <gtest/gtest.h>
 
@@ -27,9 +28,9 @@ TEST(TargetEstimatorTest, SinusoidalTargetTrackedClosely) {
     est.Add(t, Eigen::Vector2d(0.1 * t, 2 * std::sin(w * t)));
     if (t < 10.0) continue;
     const TargetKinematics k = est.Estimate(t);
-    worst_p = std::max(worst_p, std::abs(k.position_m.y() - 2 * std::sin(w * t)));
-    worst_v = std::max(worst_v, std::abs(k.velocity_mps.y() - 2 * w * std::cos(w * t)));
-    worst_a = std::max(worst_a, std::abs(k.acceleration_mps2.y() + 2 * w * w * std::sin(w * t)));
+    worst_p = testing::MaxOrNaN(worst_p, std::abs(k.position_m.y() - 2 * std::sin(w * t)));
+    worst_v = testing::MaxOrNaN(worst_v, std::abs(k.velocity_mps.y() - 2 * w * std::cos(w * t)));
+    worst_a = testing::MaxOrNaN(worst_a, std::abs(k.acceleration_mps2.y() + 2 * w * w * std::sin(w * t)));
   }
   EXPECT_LT(worst_p, 1e-3);
   // A quadratic fit over 4 s evaluated at the window's end is biased by the sinusoid's jerk

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "src/estimation/vehicle_sensing.h"
+#include "tests/nan_aware.h"
 
 namespace tacsim {
 namespace {
@@ -145,13 +146,13 @@ TEST(EkfOracleTest, DelayedHorizonEqualsAStateBufferThatRepropagates) {
     const RigidBodyState a = horizon.Step(s, frames.data(), static_cast<int>(frames.size()));
     const RigidBodyState b = oracle.Step(s, frames);
     ASSERT_TRUE(a.position_m.allFinite() && a.velocity_mps.allFinite() && a.attitude.coeffs().allFinite());
-    worst_p = std::max(worst_p, (a.position_m - b.position_m).norm());
-    worst_v = std::max(worst_v, (a.velocity_mps - b.velocity_mps).norm());
-    worst_q = std::max(worst_q, AngleBetween(a.attitude, b.attitude));
-    worst_w = std::max(worst_w, (a.body_rate_radps - b.body_rate_radps).norm());
+    worst_p = testing::MaxOrNaN(worst_p, (a.position_m - b.position_m).norm());
+    worst_v = testing::MaxOrNaN(worst_v, (a.velocity_mps - b.velocity_mps).norm());
+    worst_q = testing::MaxOrNaN(worst_q, AngleBetween(a.attitude, b.attitude));
+    worst_w = testing::MaxOrNaN(worst_w, (a.body_rate_radps - b.body_rate_radps).norm());
     if (t >= 1.0) {
-      worst_truth = std::max(worst_truth, (a.position_m - truth.position_m).norm());
-      worst_lag = std::max(worst_lag, (FastPath(t - kLatency).position_m - truth.position_m).norm());
+      worst_truth = testing::MaxOrNaN(worst_truth, (a.position_m - truth.position_m).norm());
+      worst_lag = testing::MaxOrNaN(worst_lag, (FastPath(t - kLatency).position_m - truth.position_m).norm());
     }
     ++ticks;
   }
@@ -192,11 +193,11 @@ TEST(EkfOracleTest, AttitudeGyroBiasAndBodyRateTrackTheTruth) {
     ASSERT_TRUE(e.attitude.coeffs().allFinite() && e.body_rate_radps.allFinite()) << "t " << t;
     if (t < 10.0) continue;  // the bias converges over the first seconds (its std starts at 0.02)
     const double dq = AngleBetween(e.attitude, truth.attitude);
-    worst_q = std::max(worst_q, dq);
+    worst_q = testing::MaxOrNaN(worst_q, dq);
     sum_q2 += dq * dq;
     ++n;
-    worst_w = std::max(worst_w, (e.body_rate_radps - truth.body_rate_radps).norm());
-    worst_bias = std::max(worst_bias, (vs.ekf().filter().bg - vs.imu().gyro_bias()).norm());
+    worst_w = testing::MaxOrNaN(worst_w, (e.body_rate_radps - truth.body_rate_radps).norm());
+    worst_bias = testing::MaxOrNaN(worst_bias, (vs.ekf().filter().bg - vs.imu().gyro_bias()).norm());
   }
   raw_rate_err = vs.imu().gyro_bias().norm();
   const double rms_q = std::sqrt(sum_q2 / n);
@@ -249,7 +250,7 @@ TEST(EkfOracleTest, NonFiniteSampleRestartsFromTheLastGoodEstimate) {
                   ekf.attitude_covariance().allFinite());
     }
     last = e;
-    if (t >= 4.0) worst_after = std::max(worst_after, (e.position_m - truth.position_m).norm());
+    if (t >= 4.0) worst_after = testing::MaxOrNaN(worst_after, (e.position_m - truth.position_m).norm());
   }
   ASSERT_TRUE(restarted);
   std::printf("after a NaN sample at 3 s: worst position error from 4 s on %.2f mm\n", 1e3 * worst_after);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "src/estimation/vehicle_sensing.h"
+#include "tests/nan_aware.h"
 #include "tests/normal_sample.h"
 
 namespace tacsim {
@@ -49,7 +50,7 @@ FlightRun Fly(const MocapConfig& mc, const ImuConfig& ic, const EstimatorConfig&
     const double ep = (e.position_m - truth.position_m).norm();
     r.pos_err2.push_back(ep * ep);
     r.vel_err2.push_back((e.velocity_mps - truth.velocity_mps).squaredNorm());
-    r.max_pos_err = std::max(r.max_pos_err, ep);
+    r.max_pos_err = testing::MaxOrNaN(r.max_pos_err, ep);
     if (ec.type == EstimatorConfig::Type::kEkf) {
       r.trace_pp.push_back(vs.ekf().translation_covariance().block<3, 3>(0, 0).trace());
       if (k % 1000 == 0) {
@@ -145,8 +146,8 @@ TEST(EstimationTest, SurvivesDropouts) {
   // The filter knows it is blind: the position covariance grows during occlusions.
   double max_tr = 0.0, min_tr = 1e9;
   for (double v : drop.trace_pp) {
-    max_tr = std::max(max_tr, v);
-    min_tr = std::min(min_tr, v);
+    max_tr = testing::MaxOrNaN(max_tr, v);
+    min_tr = testing::MinOrNaN(min_tr, v);
   }
   EXPECT_GT(max_tr, 10.0 * min_tr);
 }
@@ -178,8 +179,8 @@ TEST(EstimationTest, RecoversFromOneSecondOcclusion) {
     const double tr = ekf.translation_covariance().block<3, 3>(0, 0).trace();
     if (std::fabs(t - 9.9) < 1e-9) tr_before = tr;
     if (std::fabs(t - 11.0) < 1e-9) tr_end = tr;
-    if (t >= 10.0 && t < 11.1) worst_during = std::max(worst_during, err);
-    if (t >= 11.6) worst_after = std::max(worst_after, err);
+    if (t >= 10.0 && t < 11.1) worst_during = testing::MaxOrNaN(worst_during, err);
+    if (t >= 11.6) worst_after = testing::MaxOrNaN(worst_after, err);
   }
   std::printf("1 s occlusion: worst position error %.2f mm during, %.2f mm from 0.5 s after\n",
               1e3 * worst_during, 1e3 * worst_after);
@@ -261,6 +262,7 @@ TEST(EstimationTest, ErrorAtOneMillimetreNoise) {
   EXPECT_LT(pe, 0.00173);
   EXPECT_LT(pe, 0.5 * pl);
   EXPECT_LT(ve, 0.5 * vl);
+  EXPECT_LT(ve, 0.006);  // measured 3.6 mm/s (fixed seed; the README's figure): 1.7x
 }
 
 

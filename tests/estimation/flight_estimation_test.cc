@@ -54,7 +54,9 @@ TEST(FlightEstimationTest, KalmanFilterBeatsDifferencingInClosedLoop) {
               1e3 * ekf.est_pos_rms, 1e3 * ekf.est_vel_rms, 1e3 * ekf.truth_hover_rms, 1e3 * lp.est_pos_rms,
               1e3 * lp.est_vel_rms, 1e3 * lp.truth_hover_rms);
   EXPECT_LT(ekf.est_pos_rms, 0.0015);   // below the 1.7 mm 3-D RMS of the raw frames
-  EXPECT_LT(ekf.est_vel_rms, 0.02);
+  // Measured 3.5 mm/s (README's figure, fixed seed); 6 mm/s is 1.7x that, where the old path
+  // has 150 mm/s.
+  EXPECT_LT(ekf.est_vel_rms, 0.006);
   EXPECT_LT(ekf.est_vel_rms, 0.25 * lp.est_vel_rms);
   // The filter's attitude error is small (a few 0.1 mrad) but slowly varying, where the raw frames'
   // is white: the cascade follows it, and a 0.3 mrad tilt holds the vehicle a few mm off (the old

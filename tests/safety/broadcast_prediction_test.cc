@@ -14,6 +14,7 @@
 #include "src/io/scenario.h"
 #include "src/safety/closed_loop.h"
 #include "src/sim/simulation.h"
+#include "tests/nan_aware.h"
 #include "tests/harness/tactic_harness.h"
 
 namespace tacsim {
@@ -43,13 +44,13 @@ TEST(BroadcastPrediction, AnMpcTacticPredictsItsOwnFlightOnThePlant) {
       const Eigen::Vector2d p0 = f.samples[k].position[0].head<2>();
       std::vector<Eigen::Vector2d> hp;
       held.Predict(p0, f.samples[k].velocity[0].head<2>(), f.samples[k].setpoint[0].head<2>(), &hp);
-      start_err = std::max(start_err, ((*pred)[0] - p0).norm());
+      start_err = testing::MaxOrNaN(start_err, ((*pred)[0] - p0).norm());
       for (int i = 1; i <= kAhead; ++i) {
         const Eigen::Vector2d actual = f.samples[k + i].position[0].head<2>();
         mpc_sum += ((*pred)[i] - actual).norm();
         held_sum += (hp[i] - actual).norm();
         if (f.samples[k].t_s >= 0.5 * s.duration_s) {
-          mpc_late = std::max(mpc_late, ((*pred)[i] - actual).norm());
+          mpc_late = testing::MaxOrNaN(mpc_late, ((*pred)[i] - actual).norm());
         }
       }
       ++compared;

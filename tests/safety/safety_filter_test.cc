@@ -9,6 +9,7 @@
 #include "src/safety/closed_loop.h"
 #include "src/safety/neighbour_table.h"
 #include "src/safety/safety_filter.h"
+#include "tests/nan_aware.h"
 
 namespace tacsim {
 namespace {
@@ -72,7 +73,7 @@ double MinDistance(const ClosedLoopPredictor& pred, const Eigen::Vector2d& p0, c
   std::vector<Eigen::Vector2d> out;
   pred.Predict(p0, Eigen::Vector2d::Zero(), s, &out);
   double d = 1e9;
-  for (size_t k = 1; k < out.size(); ++k) d = std::min(d, (out[k] - q).norm());
+  for (size_t k = 1; k < out.size(); ++k) d = testing::MinOrNaN(d, (out[k] - q).norm());
   return d;
 }
 
@@ -145,7 +146,7 @@ TEST(SafetyFilter, ActsExactlyWhenTheNominalViolatesABoundByBruteForce) {
         Eigen::Vector2d n = (own[k] - q).normalized();
         if (n.dot(d0) < 0.0) n = Eigen::Vector2d(-d0.y(), d0.x());
         n = Eigen::Vector2d(c * n.x() - sn * n.y(), sn * n.x() + c * n.y());
-        worst = std::max(worst, r + n.dot(q - own[k]));
+        worst = testing::MaxOrNaN(worst, r + n.dot(q - own[k]));
       }
     }
     if (std::abs(worst) < 1e-9) {
@@ -341,7 +342,7 @@ TEST(PredictedTrajectory, HorizontalDriftBoundsEveryPointItInterpolates) {
       const double outside = std::max(0.0, dt - span) + std::max(0.0, -dt);
       const double off = (t.At(t.stamp_s + dt).head<2>() - line).norm();
       EXPECT_LE(off, d.residual_m + d.velocity_mps.norm() * outside + 1e-12) << dt;
-      if (outside == 0.0) worst = std::max(worst, off);
+      if (outside == 0.0) worst = testing::MaxOrNaN(worst, off);
     }
     // The residual is attained at a sample: not a loose bound.
     EXPECT_GT(worst, 0.5 * d.residual_m);

@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "controllers/registry.h"
 #include "src/io/scenario.h"
 #include "src/yaml/yaml_reader.h"
+#include "src/sim/log.h"
 #include "src/sim/simulation.h"
 
 namespace tacsim {
@@ -18,27 +20,39 @@ namespace {
 
 std::string Scene(const std::string& rel) { return std::string(TACSIM_SOURCE_DIR) + "/scenes/" + rel; }
 
-// Two cage radii (2 x 0.35 m, models/qball_x4.xml) plus a 5 cm margin.
-constexpr double kClearM = 0.75;
+// What the layer promises (src/safety/README.md): radius_m (0.9 m) from a vehicle with the right
+// of way, emergency_radius_m (0.8 m) from one that must yield to us. Every pair keeps at least the
+// emergency radius; where the lower-priority vehicle of every close pair yields, the pair keeps
+// radius_m less the flown path's tracking error of the deflected setpoint (2 cm: the layer bounds
+// the closed-loop prediction, not the flight).
+constexpr double kEmergencyM = 0.8;
+constexpr double kRadiusM = 0.9 - 0.02;
 
 struct Flown {
   bool any_crash = false;
   std::vector<std::string> crashed;
   double min_pair_m = 1e9;  // over vehicles not crashed, every low-level tick (the metric)
   long interventions = 0;
-  long events = 0;
+  std::set<std::string> with_events;       // vehicles that raised a safety event
+  std::set<std::string> deflected_in_log;  // vehicles whose log shows a safety deflection
 };
 
 Flown Fly(const std::string& scene, std::vector<std::string> overrides) {
   Simulation sim(LoadScenario(Scene(scene), overrides), MakeTactic);
   Flown f;
   sim.SetEventSink([&](const EventRecord& e) {
-    if (e.event == "safety") ++f.events;
+    if (e.event == "safety") f.with_events.insert(e.vehicle);
   });
+  MemoryLog log;
+  sim.AddLogSink(&log);
   sim.Run();
   for (const auto& v : sim.vehicles()) {
     if (v.crashed) f.crashed.push_back(v.name);
     f.interventions += v.safety_interventions;
+    const auto dx = log.Column(v.name + ".safety_dx_m"), dy = log.Column(v.name + ".safety_dy_m");
+    for (size_t k = 0; k < dx.size(); ++k) {
+      if (dx[k] != 0.0 || dy[k] != 0.0) f.deflected_in_log.insert(v.name);
+    }
   }
   f.any_crash = !f.crashed.empty();
   f.min_pair_m = sim.metrics().TeamValue("min_pair_distance_m");
@@ -49,6 +63,7 @@ struct Case {
   const char* scene;
   std::vector<std::string> overrides;
   int flying_crashes_allowed;  // vehicles that crash by their own fault (failing_above_circle)
+  double min_pair_m;           // kRadiusM, or kEmergencyM where both of a close pair yield
 };
 
 class SafetyScenarios : public ::testing::TestWithParam<Case> {};
@@ -61,18 +76,23 @@ TEST_P(SafetyScenarios, CollideWithoutTheLayerAndKeepApartWithIt) {
   EXPECT_GT(static_cast<int>(without.crashed.size()), c.flying_crashes_allowed) << c.scene;
   const Flown with = Fly(c.scene, on);
   EXPECT_EQ(static_cast<int>(with.crashed.size()), c.flying_crashes_allowed) << c.scene;
-  EXPECT_GT(with.min_pair_m, kClearM) << c.scene;
+  EXPECT_GT(with.min_pair_m, c.min_pair_m) << c.scene;
   EXPECT_GT(with.interventions, 0);
-  EXPECT_EQ(with.events, with.interventions);  // one event per intervention
+  // The events name the vehicles the log shows deflected (two records written apart: the event
+  // when an intervention opens, the log's flown - tactic setpoint columns at 20 Hz).
+  EXPECT_FALSE(with.with_events.empty());
+  EXPECT_EQ(with.with_events, with.deflected_in_log) << c.scene;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, SafetyScenarios,
-    ::testing::Values(Case{"safety/head_on_swap.yaml", {"duration_s=12"}, 0},
-                      Case{"safety/plus_crossing.yaml", {"duration_s=12"}, 0},
-                      Case{"safety/formation_through_encirclement.yaml", {"duration_s=38"}, 0},
+    ::testing::Values(Case{"safety/head_on_swap.yaml", {"duration_s=12"}, 0, kRadiusM},
+                      Case{"safety/plus_crossing.yaml", {"duration_s=12"}, 0, kRadiusM},
+                      // The encirclers yield to the formation and to each other in index order;
+                      // measured 0.86 m.
+                      Case{"safety/formation_through_encirclement.yaml", {"duration_s=38"}, 0, kEmergencyM},
                       // `hi` falls when its motors stop (a crash of its own); nobody else.
-                      Case{"safety/failing_above_circle.yaml", {"duration_s=20"}, 1}),
+                      Case{"safety/failing_above_circle.yaml", {"duration_s=20"}, 1, kRadiusM}),
     [](const auto& info) {
       std::string s = info.param.scene;
       s = s.substr(s.find('/') + 1);
@@ -91,7 +111,6 @@ TEST(SafetyScenarios, LabSwitchInTheThesisGeometryKeepsTheSafetyRadius) {
   EXPECT_LT(without.min_pair_m, radius_m - 0.1);
   const Flown with = Fly("safety/lab_switch_thesis_target.yaml", {"duration_s=40"});
   EXPECT_FALSE(with.any_crash);
-  EXPECT_GT(with.min_pair_m, kClearM);
   EXPECT_GT(with.min_pair_m, radius_m - 0.02);
   EXPECT_GT(with.interventions, 0);
 }
@@ -100,7 +119,9 @@ TEST(SafetyScenarios, CrossingsSurviveThirtyPercentLossAndATenthOfASecondLatency
   for (const char* s : {"safety/head_on_swap.yaml", "safety/plus_crossing.yaml"}) {
     const Flown f = Fly(s, {"duration_s=12", "comms.loss_prob=0.3", "comms.latency_s=0.1"});
     EXPECT_FALSE(f.any_crash) << s;
-    EXPECT_GT(f.min_pair_m, kClearM) << s;
+    // Late and lost predictions: the stale margin widens the radius, but the deflection acts on
+    // predictions up to 0.1 s old; measured 0.87-1.00 m. The emergency radius still holds.
+    EXPECT_GT(f.min_pair_m, kEmergencyM) << s;
   }
 }
 

@@ -17,6 +17,7 @@
 #include "src/sim/log.h"
 #include "src/sim/simulation.h"
 #include "src/yaml/yaml_reader.h"
+#include "tests/nan_aware.h"
 
 namespace tacsim {
 namespace {
@@ -82,7 +83,7 @@ TEST(Walls, CollidingBoxesAreKeptAtTheClearanceAlongTheirYawAndAnOptedOutVehicle
     for (size_t k = 0; k < x.size(); ++k) {
       const double d = c.face.Distance({x[k], y[k]});
       ASSERT_TRUE(std::isfinite(d));
-      closest = std::min(closest, d);
+      closest = testing::MinOrNaN(closest, d);
     }
     const Eigen::Vector2d end(x.back(), y.back());
     std::printf("%s: closest %.3f m to the face (clearance %.2f m), ends %.3f m from it at (%.3f, %.3f)\n", c.name,

@@ -21,6 +21,7 @@
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/log.h"
 #include "src/sim/simulation.h"
+#include "tests/nan_aware.h"
 
 namespace tacsim {
 namespace {
@@ -118,7 +119,7 @@ TEST(PhysicsWorlds, TakeOffFromTheFloorDiffersOnlyAtRoundOff) {
     for (const char* k : {".x_m", ".y_m", ".z_m"}) {
       const auto a = split.log.Column("uav" + std::to_string(i) + k);
       const auto b = shared.log.Column("uav" + std::to_string(i) + k);
-      for (size_t r = 0; r < a.size(); ++r) worst = std::max(worst, std::abs(a[r] - b[r]));
+      for (size_t r = 0; r < a.size(); ++r) worst = testing::MaxOrNaN(worst, std::abs(a[r] - b[r]));
     }
   }
   // Measured: 2e-16 m. A real difference in the contact physics would show at the mm level.
