@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <tuple>
 #include <random>
 
 #include "controllers/encircle_nmpc/encircle_nmpc.h"
@@ -44,16 +45,24 @@ MpcConfig EncirclementConfig(DisturbanceModel dist) {
   return cfg;
 }
 
+// Also with move blocking (blocks of 1, 2 and 5 samples), where the NMPC's shifted first guess is
+// reset rather than shifted (a linear model's QP does not depend on the guess: this pins that the
+// blocked, shifted path runs and gives the LMPC's answer).
 TEST(NonlinearMpcTest, LinearModelEqualsLinearMpc) {
   const DiscreteModel model = EncirclementModel();
+  for (const std::vector<int>& blocking : {std::vector<int>{}, std::vector<int>{1, 2, 5}})
   for (const DisturbanceModel dist :
        {DisturbanceModel::kNone, DisturbanceModel::kOutput, DisturbanceModel::kInput}) {
     for (const SqpMode mode : {SqpMode::kRti, SqpMode::kSqp}) {
-      LinearMpc lmpc(model, EncirclementConfig(dist));
+      SCOPED_TRACE(blocking.empty() ? "no blocking" : "blocking 1 2 5");
+      MpcConfig cfg = EncirclementConfig(dist);
+      cfg.blocking = blocking;
+      LinearMpc lmpc(model, cfg);
       NmpcOptions opt;
       opt.mode = mode;
-      NonlinearMpc nmpc(std::make_shared<LinearDiscreteModel>(model), EncirclementConfig(dist),
-                        opt);
+      ASSERT_TRUE(opt.shift);
+      NonlinearMpc nmpc(std::make_shared<LinearDiscreteModel>(model), cfg, opt);
+      ASSERT_EQ(nmpc.move_steps().size(), blocking.empty() ? 2u : 3u);
       // Closed loop on the model plus a constant input offset (so the estimators work), the
       // reference flipping every 20 steps: bounds switch on and off, the slack is used.
       Eigen::VectorXd x(4);
@@ -349,6 +358,76 @@ TEST(NonlinearMpcTest, BadInputHoldsAndCounts) {
   EXPECT_TRUE(r.u.allFinite());
   EXPECT_LE(r.u(0), 1.0);  // clipped to u_max
   EXPECT_EQ(nmpc.counters().failures, 1);
+}
+
+// A model that is singular beyond an input: the linear encirclement model whose next state is NaN
+// once |u_0| > 0.2 (as the polar model is at r = 0).
+class SingularBeyond : public NonlinearModel {
+ public:
+  explicit SingularBeyond(DiscreteModel m) : lin_(std::move(m)) {}
+  int nx() const override { return lin_.nx(); }
+  int nu() const override { return lin_.nu(); }
+  int ny() const override { return lin_.ny(); }
+  void Step(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd* x_next, Eigen::MatrixXd* a,
+            Eigen::MatrixXd* b) const override {
+    lin_.Step(x, u, x_next, a, b);
+    if (std::fabs(u(0)) > 0.2) x_next->setConstant(std::nan(""));
+  }
+  void Output(const Eigen::VectorXd& x, Eigen::VectorXd* y, Eigen::MatrixXd* c) const override {
+    lin_.Output(x, y, c);
+  }
+
+ private:
+  LinearDiscreteModel lin_;
+};
+
+// The coast guess: when the first guess (here: holding u_prev = 0.25, beyond the singularity)
+// does not simulate, the NMPC brings the input towards 0 at the rate bound (du_min = -0.15: to
+// 0.10) and solves from there instead of holding.
+TEST(NonlinearMpcTest, FirstGuessThroughASingularityFallsBackToCoasting) {
+  for (const SqpMode mode : {SqpMode::kRti, SqpMode::kSqp}) {
+    NmpcOptions opt;
+    opt.mode = mode;
+    NonlinearMpc nmpc(std::make_shared<SingularBeyond>(EncirclementModel()), EncirclementConfig(DisturbanceModel::kNone),
+                      opt);
+    nmpc.SetPreviousInput(Eigen::Vector2d(0.25, 0.0));
+    Eigen::VectorXd x(4);
+    x << 2.0, 0.0, 0.0, 0.0;
+    const NmpcResult& r = nmpc.Step(x, Eigen::VectorXd(), Eigen::Vector2d(2.0, 0.0));
+    EXPECT_FALSE(r.held) << static_cast<int>(mode);
+    EXPECT_EQ(nmpc.counters().failures, 0);
+    ASSERT_TRUE(r.u.allFinite());
+    EXPECT_LE(std::fabs(r.u(0)), 0.2 + 1e-9);  // on the model's regular side
+    EXPECT_GE(r.u(0), 0.25 - 0.15 - 1e-9);      // reachable from 0.25 in one rate-bounded move
+  }
+}
+
+// A QP that fails (hard input and rate bounds no move can meet: u_prev = 5 with |u| <= 0.3 and
+// |du| <= 0.15) holds the previous input clipped to the bounds, counts the failure, and the next
+// step from a feasible input solves again; for the LMPC and the NMPC alike.
+TEST(NonlinearMpcTest, InfeasibleQpHoldsTheClippedInputAndRecovers) {
+  const DiscreteModel model = EncirclementModel();
+  const MpcConfig cfg = EncirclementConfig(DisturbanceModel::kNone);
+  LinearMpc lmpc(model, cfg);
+  NonlinearMpc nmpc(std::make_shared<LinearDiscreteModel>(model), cfg);
+  Eigen::VectorXd x(4);
+  x << 2.0, 0.0, 0.0, 0.0;
+  const Eigen::Vector2d ref(2.0, 0.1), far(5.0, 0.1);
+  lmpc.SetPreviousInput(far);
+  nmpc.SetPreviousInput(far);
+  const MpcResult a = lmpc.Step(x, Eigen::VectorXd(), ref);
+  const NmpcResult b = nmpc.Step(x, Eigen::VectorXd(), ref);
+  for (const auto& [held, status, u, failures] :
+       {std::tuple{a.held, a.status, Eigen::VectorXd(a.u), lmpc.counters().failures},
+        std::tuple{b.held, b.status, Eigen::VectorXd(b.u), nmpc.counters().failures}}) {
+    EXPECT_TRUE(held);
+    EXPECT_NE(status, QpStatus::kOptimal);
+    EXPECT_EQ(u, Eigen::Vector2d(0.3, 0.1));  // u_max, and the second input as it was
+    EXPECT_EQ(failures, 1);
+  }
+  // From the held (feasible) input the next steps solve.
+  EXPECT_FALSE(lmpc.Step(x, Eigen::VectorXd(), ref).held);
+  EXPECT_FALSE(nmpc.Step(x, Eigen::VectorXd(), ref).held);
 }
 
 }  // namespace
