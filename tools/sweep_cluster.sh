@@ -18,8 +18,11 @@
 # daemon cannot start on this machine (the ctest wrapper reports that as skipped). Must run as
 # root (the daemons run as root; Slurm's SlurmUser and munge's key owner are root). Installs the
 # Debian packages it needs with apt-get (idempotently, tools/deps.sh --cluster), unless
-# --no-install is given (the ctest wrapper): then a missing daemon is a skip.
+# --no-install is given (the ctest wrapper): then a missing daemon is a skip. Under CI=true a skip
+# is a failure (exit 1): CI installs the daemons, so a skip there means the check did not run.
 set -euo pipefail
+skip_code=77
+if [ "${CI:-}" = true ]; then skip_code=1; fi
 cd "$(dirname "$0")/.."
 root_dir=$PWD
 
@@ -48,13 +51,13 @@ out=$(realpath "$out")
 [[ ",$engines," == *,local,* ]] || engines="local,$engines"   # the reference is always run
 
 if [[ ",$engines," == *,slurm,* || ",$engines," == *,ssh,* ]]; then
-  if [ "$(id -u)" != 0 ]; then echo "sweep_cluster: SKIP: the daemons need root" >&2; exit 77; fi
+  if [ "$(id -u)" != 0 ]; then echo "sweep_cluster: SKIP: the daemons need root" >&2; exit $skip_code; fi
   if [ $install = 1 ]; then
     source tools/deps.sh
     tacsim_install_deps "${TACSIM_CLUSTER_PACKAGES[@]}" >/dev/null
   fi
   for b in munged slurmctld slurmd sbatch sinfo scontrol /usr/sbin/sshd ssh ssh-keygen; do
-    command -v "$b" >/dev/null || { echo "sweep_cluster: SKIP: $b is not installed (bash tools/deps.sh --cluster)" >&2; exit 77; }
+    command -v "$b" >/dev/null || { echo "sweep_cluster: SKIP: $b is not installed (bash tools/deps.sh --cluster)" >&2; exit $skip_code; }
   done
 fi
 
@@ -70,7 +73,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-skip() { echo "sweep_cluster: SKIP: $*" >&2; exit 77; }
+skip() { echo "sweep_cluster: SKIP: $*" >&2; exit $skip_code; }
 
 # Waits up to $1 seconds for the command "${@:2}" to succeed.
 wait_for() {
