@@ -65,12 +65,12 @@ wall() {  # wall COMMAND...: seconds of wall time of the whole process
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'
 }
 echo "| \`scenes/hover.yaml\`, 15 s, whole process | $(wall "$build/tools/tacsim" run scenes/hover.yaml --out "$out/hover") s wall |"
-echo "| \`tacsim sysid\` (scenes/sysid.yaml), whole process | $(wall "$build/tools/tacsim" sysid --out "$out/sysid") s wall |"
+echo "| \`tacsim sysid\`, whole process | $(wall "$build/tools/tacsim" sysid --out "$out/sysid") s wall |"
 if [ $testspeed = 1 ]; then
   for n in 10 100; do
     secs=20
     [ $n = 100 ] && secs=5
     ratio=$(bash tools/bench_vs_testspeed.sh "$secs" "$build" "$n" 1 -- --threads 1 2>/dev/null | grep -i "ratio" | tail -1)
-    echo "| tacsim run over mujoco-testspeed, N = $n (\`tools/bench_vs_testspeed.sh $secs $build $n 1\`) | ${ratio:-see the script's output} |"
+    echo "| tacsim run over mujoco-testspeed, N = $n (\`tools/bench_vs_testspeed.sh $secs $build $n 1\`) | ${ratio:-see that script} |"
   done
 fi
