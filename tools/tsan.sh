@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ThreadSanitizer check of the runner's thread pool and parallel per-vehicle work: a
-# -DTACSIM_TSAN=ON build (Release + -g1) of only what it needs (the tacsim binary and the
+# -DTACSIM_TSAN=ON build (Release) of only what it needs (the tacsim binary and the
 # tests/sim program) into build-tsan/, then
 #   1. the thread tests (tests/sim/threads_test.cc: a 16-vehicle team at 1, 2 and 3 threads, the
 #      team-size threshold, the pool's own tests);

@@ -3,6 +3,7 @@
 // metrics.json, byte for byte (metrics.json without its measured wall-clock figures), and the
 // pool did run it (its dispatch count, ThreadPool::Dispatches), from 16 vehicles on and not below.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -93,7 +94,8 @@ long DispatchesOf(int threads, int n, double duration_s) {
 }
 
 TEST(ThreadsTest, AnyThreadCountWritesTheSameOutputs) {
-  const fs::path d = fs::temp_directory_path() / "tacsim_threads_test";
+  // Per process: another checkout's suite may run this test at the same time.
+  const fs::path d = fs::temp_directory_path() / ("tacsim_threads_test_" + std::to_string(::getpid()));
   fs::remove_all(d);
   const Outputs one = RunWith(1, d / "t1");
   // The run exercises what the pool must keep in order: packets, safety interventions, a crash.
