@@ -7,7 +7,12 @@
 //     tacsim binary's YamlMap: loaded only by the binary), one per way of breaking them
 //   6 building blocks: a tactic that logs the built-ins' separation rule (controllers/encircle/
 //     separation.h), resolved against the tacsim binary
-// Kinds 1-4 use only what the headers define inline, so they load into any program.
+//   7 bad: a plug-in whose fault the environment variable TACSIM_FIXTURE_FAULT chooses, read at
+//     each load: "null" (its entry point names no registration function), "throws" (its
+//     registration throws), "twice" (it registers one name twice), or one field of the ABI
+//     check that differs from the host's: "cxx_abi", "string_abi", "layout:TYPE" (the layout
+//     fingerprint of one interface type)
+// Kinds 1-4 and 7 use only what the headers define inline, so they load into any program.
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -139,6 +144,37 @@ void Register(tacsim::TacticRegistrar& r) {
 }
 }  // namespace
 TACSIM_PLUGIN(Register)
+#elif FIXTURE_KIND == 7
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+namespace {
+void Throws(tacsim::TacticRegistrar&) { throw std::runtime_error("the fixture refuses"); }
+void Twice(tacsim::TacticRegistrar& r) {
+  auto make = [](const tacsim::TacticContext&, tacsim::YamlMap&) -> std::unique_ptr<tacsim::Tactic> { return nullptr; };
+  r.Add({"fixture_twice", "first", make});
+  r.Add({"fixture_twice", "second", make});
+}
+}  // namespace
+extern "C" __attribute__((visibility("default"))) const tacsim::PluginInfo* tacsim_plugin_entry() {
+  const char* env = std::getenv("TACSIM_FIXTURE_FAULT");
+  const std::string fault = env ? env : "";
+  static tacsim::PluginInfo info;
+  static std::vector<tacsim::abi::TypeLayout> layouts;
+  info = tacsim::ThisPluginAbi(fault == "throws" ? &Throws : &Twice);
+  if (fault == "null") info.register_tactics = nullptr;
+  if (fault == "cxx_abi") info.cxx_abi += 1;
+  if (fault == "string_abi") info.cxx11_string_abi = 1 - info.cxx11_string_abi;
+  if (fault.rfind("layout:", 0) == 0) {  // one interface type's layout as another build had it
+    layouts.assign(info.layouts, info.layouts + info.layout_count);
+    for (auto& l : layouts) {
+      if (fault.substr(7) == l.name) l.hash ^= 1;
+    }
+    info.layouts = layouts.data();
+  }
+  return &info;
+}
 #else
 extern "C" __attribute__((visibility("default"))) int not_a_tacsim_plugin() { return 4; }
 #endif
