@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "src/io/scenario.h"
+#include "tests/harness/mujoco_warnings.h"
 #include "src/sim/compose.h"
 #include "src/sim/physics_worlds.h"
 #include "src/vehicle/binding.h"
@@ -159,6 +160,9 @@ TEST(PhysicsWorldsAlone, TouchingCagesAreReportedAsAPairAndDistantOnesAreNot) {
 
 TEST(PhysicsWorldsAlone, ANonFiniteStateIsRecoveredReportedAndParkedWhileTheOthersStepOn) {
   for (const char* worlds : {"per_vehicle", "shared"}) {
+    SCOPED_TRACE(worlds);
+    // MuJoCo says what it found (and reset): in each world whose state went bad.
+    testing::ExpectMujocoWarnings warned("Nan, Inf or huge value in Q");
     Built bad(Team(kApart, worlds)), ref(Team(kApart, worlds));
     Seen seen, ref_seen;
     const auto hooks = seen.Hooks(), ref_hooks = ref_seen.Hooks();
