@@ -282,7 +282,7 @@ JsonValue ParseJson(const std::string& text, const std::string& source) {
 
 JsonValue LoadJsonFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open JSON file");
+  if (!in) throw InputError({path}, "cannot open JSON file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ParseJson(ss.str(), path);

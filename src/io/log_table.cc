@@ -45,7 +45,7 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
 
 LogTable LogTable::Load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open log file");
+  if (!in) throw InputError({path}, "cannot open log file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return Parse(ss.str(), path);
@@ -82,7 +82,7 @@ LogTable LogTable::Parse(const std::string& text, const std::string& source) {
     for (size_t i = 0; i < cells.size(); ++i) t.cells_[i].push_back(std::move(cells[i]));
     ++t.rows_;
   }
-  if (!have_header) throw InputError(source + ": empty log (no header row)");
+  if (!have_header) throw InputError({source}, "empty log (no header row)");
   return t;
 }
 
@@ -100,7 +100,7 @@ std::vector<double> LogTable::Column(const std::string& name) const {
 
 const std::vector<std::string>& LogTable::TextColumn(const std::string& name) const {
   auto it = index_.find(name);
-  if (it == index_.end()) throw InputError(source_ + ": no column '" + name + "'");
+  if (it == index_.end()) throw InputError({source_}, "no column '" + name + "'");
   return cells_[it->second];
 }
 

@@ -8,10 +8,10 @@ namespace tacsim {
 namespace {
 
 RunInfo FromJson(const JsonValue& root, const std::string& path) {
-  if (!root.IsObject()) throw InputError(path + ": expected a JSON object");
+  if (!root.IsObject()) throw InputError({path}, "expected a JSON object");
   auto need_string = [&](const JsonValue& obj, const std::string& key, const std::string& where) {
     auto v = obj.StringAt(key);
-    if (!v) throw InputError(path + ": key '" + where + key + "': expected a string");
+    if (!v) throw InputError({path, 0, 0, where + key}, "expected a string");
     return *v;
   };
   const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -24,16 +24,16 @@ RunInfo FromJson(const JsonValue& root, const std::string& path) {
   info.sensing_radius_m = root.NumberAt("sensing_radius_m").value_or(kNaN);
   info.comms_radius_m = root.NumberAt("comms_radius_m").value_or(kNaN);
   if (info.has_target && info.target_body.empty()) {
-    throw InputError(path + ": key 'target_body': required when has_target is true");
+    throw InputError({path, 0, 0, "target_body"}, "required when has_target is true");
   }
   const JsonValue* vehicles = root.Find("vehicles");
   if (vehicles == nullptr || !vehicles->IsArray()) {
-    throw InputError(path + ": key 'vehicles': expected an array");
+    throw InputError({path, 0, 0, "vehicles"}, "expected an array");
   }
   for (size_t i = 0; i < vehicles->items().size(); ++i) {
     const JsonValue& v = vehicles->items()[i];
     const std::string where = "vehicles." + std::to_string(i) + ".";
-    if (!v.IsObject()) throw InputError(path + ": key '" + where + "': expected an object");
+    if (!v.IsObject()) throw InputError({path, 0, 0, where}, "expected an object");
     RunVehicleInfo vi;
     vi.name = need_string(v, "name", where);
     vi.body = need_string(v, "body", where);

@@ -86,7 +86,7 @@ YAML::Node DeepMerge(const YAML::Node& base, const YAML::Node& over) {
 void ReadTactic(YamlMap& m, VehicleConfig* v) {
   const std::string inherited = v->tactic;
   v->tactic = m.String("type", v->tactic.empty() ? std::optional<std::string>() : v->tactic);
-  v->tactic_where = m.Where("type");
+  v->tactic_where = m.Location("type");
   if (v->tactic != inherited) {
     v->tactic_params.reset();
     v->params_path = m.KeyPath("params");
@@ -107,7 +107,7 @@ void ReadVehicleCommon(YamlMap& m, const std::string& file, VehicleConfig* v) {
   if (m.Has("model")) {
     const std::string p = m.String("model", std::nullopt);
     v->model_path = ResolveDataPath(p, file);
-    v->model_where = m.Where("model");
+    v->model_where = m.Location("model");
     if (const std::string why = MissingReason(v->model_path); !why.empty()) {
       m.Fail("model", "vehicle model file " + why + ": " + p);
     }
@@ -168,7 +168,7 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   root.Skip("description");
   const std::string world = root.String("world", "worlds/lab_4x4.xml");
   s.world_path = ResolveDataPath(world, file);
-  s.world_where = root.Where("world");
+  s.world_where = root.Location("world");
   if (const std::string why = MissingReason(s.world_path); !why.empty()) {
     root.Fail("world", "world file " + why + ": " + world);
   }
@@ -183,14 +183,14 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
         root.Fail("plugins", "plug-in library " + why + ": " + p);
       }
     }
-    s.plugins_where = root.Where("plugins");
+    s.plugins_where = root.Location("plugins");
     root.Skip("plugins");
   }
   s.duration_s = root.Number("duration_s", std::nullopt, {0.0, 1e6, true, false});
   s.seed = static_cast<uint64_t>(root.Number("seed", 1.0, Range::Closed(0, 9.0e15)));
 
   s.threads = root.Integer("threads", s.threads, Range::Closed(0, Scenario::kMaxThreads));
-  s.physics_worlds_where = root.Where("physics_worlds");
+  s.physics_worlds_where = root.Location("physics_worlds");
   s.physics_worlds = root.String("physics_worlds", std::string("per_vehicle"), {"per_vehicle", "shared"}) == "shared"
                          ? Scenario::PhysicsWorlds::kShared
                          : Scenario::PhysicsWorlds::kPerVehicle;
@@ -303,21 +303,18 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   return s;
 }
 
-// An error about a value that came from a --set override carries the line of the override's
-// own one-line YAML text, not of the file. Messages have the form "file[:line]: key 'a.b.c': ...".
-std::string AttributeToOverride(const std::string& what, const std::string& file,
-                                const std::vector<std::string>& overrides) {
-  const auto k0 = what.find(": key '");
-  if (k0 == std::string::npos || what.rfind(file, 0) != 0) return what;
-  const auto k1 = what.find('\'', k0 + 7);
-  if (k1 == std::string::npos) return what;
-  const std::string key = what.substr(k0 + 7, k1 - k0 - 7);
+// An error about a value that came from a --set override would carry the line of the override's
+// own one-line YAML text, not of the file: it names the override instead.
+InputError AttributeToOverride(const InputError& e, const std::string& file,
+                               const std::vector<std::string>& overrides) {
+  const std::string& key = e.key_path();
+  if (key.empty() || e.file() != file) return e;
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {  // the last one wins
     const std::string path = it->substr(0, it->find('='));
     const bool related = key == path || key.rfind(path + ".", 0) == 0;
-    if (related) return file + " (--set " + *it + ")" + what.substr(k0);
+    if (related) return e.At({file, 0, 0, key, *it});
   }
-  return what;
+  return e;
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
@@ -329,7 +326,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     return s;
   } catch (const InputError& e) {
     if (overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), path, overrides));
+    throw AttributeToOverride(e, path, overrides);
   }
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "src/common/error.h"
 #include "src/safety/safety_config.h"
 #include "src/sensing/comms.h"
 #include "src/estimation/mocap_imu_ekf.h"
@@ -77,8 +78,8 @@ struct VehicleConfig {
   std::string params_where;               // "file" for messages
   std::string params_path;                // key path of the params map for messages
   std::string plant_model_path;           // model file for the tactic (default models/plant_thesis.yaml)
-  std::string model_where;                // "file:line: key '...model'" for messages about the model
-  std::string tactic_where;               // "file:line: key '...tactic.type'" for an unknown tactic
+  InputLocation model_where;              // the key '...model', for messages about the model file
+  InputLocation tactic_where;             // the key '...tactic.type', for an unknown tactic
   std::vector<FaultConfig> faults;
   bool safety_enabled = true;             // this vehicle's safety layer (vehicles[i].safety.enabled)
 };
@@ -87,7 +88,7 @@ struct Scenario {
   std::string path;                       // the scenario file
   std::string name;
   std::string world_path;                 // MJCF world (floor, lights, walls)
-  std::string world_where;                // "file:line: key 'world'" for messages about the world
+  InputLocation world_where;              // the key 'world', for messages about the world file
   std::vector<std::string> overrides;     // the --set assignments applied (for messages)
   double duration_s = 10.0;
   uint64_t seed = 1;
@@ -103,7 +104,7 @@ struct Scenario {
   // team). ARCHITECTURE.md (Physics worlds) says what differs.
   enum class PhysicsWorlds { kPerVehicle, kShared };
   PhysicsWorlds physics_worlds = PhysicsWorlds::kPerVehicle;
-  std::string physics_worlds_where;       // "file:line: key 'physics_worlds'" for messages
+  InputLocation physics_worlds_where;     // the key 'physics_worlds', for messages
   double cruise_altitude_m = 0.6;         // flight altitude for take-off and tactics [m]
   double takeoff_s = 5.0;                 // take-off and hover phase before tactics start [s]
   double climb_rate_mps = 0.5;            // take-off setpoint ramp [m/s]
@@ -117,7 +118,7 @@ struct Scenario {
   // Tactic plug-in libraries (`plugins: [path]`, relative to the scenario file), loaded by the
   // CLI before the run (src/tactic/plugin.h); plugins_where names the key in messages.
   std::vector<std::string> plugins;
-  std::string plugins_where;
+  InputLocation plugins_where;
   // Crash detection.
   double crash_tilt_rad = 1.2;            // tilt beyond this is a crash [rad]
   double min_airborne_z_m = 0.2;          // above this once = airborne; back on the floor = crash [m]
@@ -129,10 +130,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 // The same from YAML text (tests); `name` stands for the file in messages.
 Scenario ParseScenario(YAML::Node root, const std::string& name);
 
-// An InputError message about a key that a --set override assigned names the override instead of
-// a (meaningless) line: "file (--set k=v): key 'k': ...". Other messages are returned unchanged.
-std::string AttributeToOverride(const std::string& what, const std::string& file,
-                                const std::vector<std::string>& overrides);
+// An InputError about a key of `file` that a --set override assigned (the key or a key under it)
+// names the override instead of a (meaningless) line: "file (--set k=v): key 'k': ...". Other
+// errors are returned unchanged.
+InputError AttributeToOverride(const InputError& e, const std::string& file,
+                               const std::vector<std::string>& overrides);
 
 // Resolves a path relative to the scenario file, then to the source tree (models/, scenes/).
 std::string ResolveDataPath(const std::string& path, const std::string& relative_to_file);

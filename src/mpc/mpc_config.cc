@@ -209,8 +209,7 @@ MpcConfig ReadMpcConfig(YamlMap& map, int nu, int ny, const MpcConfig& defaults)
   try {
     ValidateMpcConfig(c, nu, ny);
   } catch (const InputError& e) {
-    throw InputError(map.file() + ": " + (map.path().empty() ? "" : "'" + map.path() + "': ") +
-                     e.what());
+    throw InputError({map.file()}, (map.path().empty() ? "" : "'" + map.path() + "': ") + e.what());
   }
   return c;
 }

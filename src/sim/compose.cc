@@ -21,7 +21,7 @@ using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
 void LoadXmlFile(const std::string& path, XMLDocument* doc) {
-  if (const std::string why = MissingReason(path); !why.empty()) throw InputError(path + ": file " + why);
+  if (const std::string why = MissingReason(path); !why.empty()) throw InputError({path}, "file " + why);
   if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
     std::ostringstream s;
     s << path << ":" << doc->ErrorLineNum() << ": malformed XML: " << doc->ErrorStr();
@@ -29,7 +29,7 @@ void LoadXmlFile(const std::string& path, XMLDocument* doc) {
   }
   XMLElement* root = doc->RootElement();
   if (!root || std::strcmp(root->Name(), "mujoco") != 0) {
-    throw InputError(path + ":1: not an MJCF file (the root element must be <mujoco>)");
+    throw InputError({path, 1}, "not an MJCF file (the root element must be <mujoco>)");
   }
 }
 
@@ -162,7 +162,7 @@ std::string ComposeScene(const Scenario& sc, SceneUse use, const std::set<std::s
     XMLElement* vroot = it->second->RootElement();
     XMLElement* vwb = vroot->FirstChildElement("worldbody");
     XMLElement* body = vwb ? vwb->FirstChildElement("body") : nullptr;
-    if (!body) throw InputError(v.model_path + ": no <body> in <worldbody>: not a vehicle model");
+    if (!body) throw InputError({v.model_path}, "no <body> in <worldbody>: not a vehicle model");
     const std::string prefix = v.name + "/";
     auto* b = body->DeepClone(&world)->ToElement();
     PrefixNames(b, prefix, true);
@@ -199,7 +199,7 @@ std::string ComposeScene(const Scenario& sc, SceneUse use, const std::set<std::s
     LoadXmlFile(tpath, &tdoc);
     XMLElement* twb = tdoc.RootElement()->FirstChildElement("worldbody");
     XMLElement* tb = twb ? twb->FirstChildElement("body") : nullptr;
-    if (!tb) throw InputError(tpath + ": no target <body>");
+    if (!tb) throw InputError({tpath}, "no target <body>");
     auto* t = tb->DeepClone(&world)->ToElement();
     t->SetAttribute("name", "target");
     t->SetAttribute("mocap", "true");
@@ -226,28 +226,28 @@ MjModelPtr LoadModelFromString(const std::string& xml, const std::string& origin
   char error[1024] = "";
   mjModel* m = mj_loadXML(kName, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!m) throw InputError(origin + ": invalid MJCF: " + OneLine(error));
+  if (!m) throw InputError({origin}, "invalid MJCF: " + OneLine(error));
   return MjModelPtr(m);
 }
 
 void ValidateVehicleModel(const std::string& path) {
   char error[1024] = "";
   if (const std::string why = MissingReason(path); !why.empty()) {
-    throw InputError(path + ": vehicle model file " + why);
+    throw InputError({path}, "vehicle model file " + why);
   }
   MjModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
-  if (!m) throw InputError(path + ": invalid MJCF: " + OneLine(error));
+  if (!m) throw InputError({path}, "invalid MJCF: " + OneLine(error));
   int n_site_act = 0;
   for (int i = 0; i < m->nu; ++i) n_site_act += m->actuator_trntype[i] == mjTRN_SITE;
   if (n_site_act != 4) {
-    throw InputError(path + ": a vehicle model needs exactly 4 site actuators (rotors), found " +
+    throw InputError({path}, "a vehicle model needs exactly 4 site actuators (rotors), found " +
                      std::to_string(n_site_act));
   }
   bool free_root = false;
   for (int j = 0; j < m->njnt; ++j) {
     free_root |= m->jnt_type[j] == mjJNT_FREE && m->body_parentid[m->jnt_bodyid[j]] == 0;
   }
-  if (!free_root) throw InputError(path + ": the vehicle's root body needs a <freejoint/>");
+  if (!free_root) throw InputError({path}, "the vehicle's root body needs a <freejoint/>");
 }
 
 void ValidateWorldModel(const std::string& path) {
@@ -255,7 +255,7 @@ void ValidateWorldModel(const std::string& path) {
   LoadXmlFile(path, &doc);  // file exists, is XML, root is <mujoco>
   char error[1024] = "";
   MjModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
-  if (!m) throw InputError(path + ": invalid MJCF: " + OneLine(error));
+  if (!m) throw InputError({path}, "invalid MJCF: " + OneLine(error));
 }
 
 bool WriteFileAtomically(const std::string& path, const std::string& text) {

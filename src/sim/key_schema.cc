@@ -44,7 +44,7 @@ Scenario ScenarioFromText(const std::string& yaml, const std::string& name,
     return s;
   } catch (const InputError& e) {
     if (overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), name, overrides));
+    throw AttributeToOverride(e, name, overrides);
   }
 }
 
@@ -57,7 +57,7 @@ std::vector<KeyRecord> RecordScenarioKeys(const std::string& scenario_yaml,
     Simulation sim(sc, make_tactic);
   } catch (const InputError& e) {
     if (overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), "SCENARIO.yaml", overrides));
+    throw AttributeToOverride(e, "SCENARIO.yaml", overrides);
   }
   // One record per path, the last read wins, in first-read order.
   std::vector<KeyRecord> out;

@@ -54,19 +54,18 @@ Simulation::Simulation(const Scenario& scenario, const TacticMaker& make_tactic)
     Build(make_tactic);
   } catch (const InputError& e) {
     if (scenario_.overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), scenario_.path, scenario_.overrides));
+    throw AttributeToOverride(e, scenario_.path, scenario_.overrides);
   }
 }
 
 void Simulation::Build(const TacticMaker& make_tactic) {
   std::map<std::string, bool> validated;
   // Errors about files referenced by the scenario name the scenario key that referenced them.
-  auto in_context = [](const std::string& where, const auto& f) {
+  auto in_context = [](const InputLocation& where, const auto& f) {
     try {
       f();
     } catch (const InputError& e) {
-      if (where.empty()) throw;
-      throw InputError(where + ": " + e.what());
+      throw e.Within(where);
     }
   };
   for (const auto& v : scenario_.vehicles) {
@@ -138,10 +137,9 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     try {
       v.tactic = make_tactic(cfg.tactic, ctx, params);
     } catch (const InputError& e) {
-      // Parameter errors already name file and key; an unknown tactic name does not.
-      const std::string what = e.what();
-      if (cfg.tactic_where.empty() || what.rfind(cfg.params_where, 0) == 0) throw;
-      throw InputError(cfg.tactic_where + ": " + what);
+      // Parameter errors already name the scenario file and key; an unknown tactic name does not.
+      if (e.file() == cfg.params_where) throw;
+      throw e.Within(cfg.tactic_where);
     }
     params.Finish();
     v.diag_names = v.tactic->DiagnosticNames();
@@ -258,7 +256,7 @@ void Simulation::BuildWorlds() {
       // vehicle's world.
       for (int dof = 0; dof < t.model->nv; ++dof) {
         if (t.model->body_rootid[t.model->dof_bodyid[dof]] != t.ids.body_id) {
-          throw InputError(scenario_.physics_worlds_where + ": per_vehicle needs a world whose bodies do not move, and " +
+          throw InputError(scenario_.physics_worlds_where, "per_vehicle needs a world whose bodies do not move, and " +
                            scenario_.world_path + " has degrees of freedom of its own; use physics_worlds: shared");
         }
       }

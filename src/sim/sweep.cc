@@ -144,10 +144,10 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<SweepJob>& jobs, con
       try {
         Simulation sim(sc, make_tactic);
       } catch (const InputError& e) {
-        throw InputError(AttributeToOverride(e.what(), spec.scenario_path, j.overrides));
+        throw AttributeToOverride(e, spec.scenario_path, j.overrides);
       }
     } catch (const InputError& e) {
-      throw InputError(spec.path + ": run " + std::to_string(j.index) + ": " + e.what());
+      throw InputError({spec.path}, "run " + std::to_string(j.index) + ": " + e.what());
     }
   }
 }

@@ -32,7 +32,8 @@
 
 // Bump on every change of src/tactic/tactic.h, src/tactic/registry.h or this file that changes
 // what a plug-in compiled against them expects.
-#define TACSIM_PLUGIN_ABI_VERSION 2  // 2: Tactic::PredictedPath (a new virtual)
+// 2: Tactic::PredictedPath (a new virtual); 3: InputError holds its location (a plug-in throws it).
+#define TACSIM_PLUGIN_ABI_VERSION 3
 
 namespace tacsim {
 

@@ -141,11 +141,8 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)),
       used_(std::make_shared<std::set<std::string>>()) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-    std::ostringstream s;
-    s << file_;
-    if (node_.Mark().line >= 0) s << ":" << node_.Mark().line + 1;
-    s << ": key '" << (path_.empty() ? "<root>" : path_) << "': expected a mapping of key: value";
-    throw InputError(s.str());
+    throw InputError({file_, node_.Mark().line + 1, 0, path_.empty() ? "<root>" : path_},
+                     "expected a mapping of key: value");
   }
 }
 
@@ -161,18 +158,14 @@ std::string YamlMap::KeyPath(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-std::string YamlMap::Where(const std::string& key) const {
-  std::ostringstream s;
-  s << file_;
+InputLocation YamlMap::Location(const std::string& key) const {
   YAML::Mark mark = node_.Mark();
   if (node_.IsMap() && node_[key].IsDefined()) mark = node_[key].Mark();
-  if (mark.line >= 0) s << ":" << mark.line + 1;
-  s << ": key '" << KeyPath(key) << "'";
-  return s.str();
+  return {file_, mark.line + 1, 0, KeyPath(key)};  // yaml-cpp's lines count from 0, -1: none
 }
 
 void YamlMap::Fail(const std::string& key, const std::string& message) const {
-  throw InputError(Where(key) + ": " + message);
+  throw InputError(Location(key), message);
 }
 
 void YamlMap::FailMissing(const std::string& key, const std::string& message) const {
@@ -360,12 +353,8 @@ std::vector<YamlMap> YamlMap::MapList(const std::string& key, bool allow_missing
   Record(key, KeyRecord::Kind::kSectionList, !allow_missing, allow_missing ? "[]" : "", "");
   for (size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap()) {
-      YamlMap tmp(YAML::Node(YAML::NodeType::Map), file_, KeyPath(key));
-      std::ostringstream s;
-      s << file_;
-      if (n[i].Mark().line >= 0) s << ":" << n[i].Mark().line + 1;
-      s << ": key '" << KeyPath(key) << "." << i << "': expected a mapping of key: value";
-      throw InputError(s.str());
+      throw InputError({file_, n[i].Mark().line + 1, 0, KeyPath(key) + "." + std::to_string(i)},
+                       "expected a mapping of key: value");
     }
     out.emplace_back(n[i], file_, KeyPath(key) + "." + std::to_string(i));
   }
@@ -379,16 +368,14 @@ void YamlMap::Finish() const {
     const std::string k = it->first.Scalar();
     if (used_->count(k)) continue;
     std::ostringstream s;
-    s << file_;
-    if (it->first.Mark().line >= 0) s << ":" << it->first.Mark().line + 1;
-    s << ": key '" << KeyPath(k) << "': unknown key";
+    s << "unknown key";
     const std::string near = ClosestKey(k, valid);
     if (!near.empty()) s << " (did you mean '" << near << "'?)";
     if (!valid.empty()) {
       s << "; valid here: ";
       for (size_t i = 0; i < valid.size(); ++i) s << (i ? ", " : "") << valid[i];
     }
-    throw InputError(s.str());
+    throw InputError({file_, it->first.Mark().line + 1, 0, KeyPath(k)}, s.str());
   }
 }
 
@@ -403,24 +390,21 @@ constexpr long kMaxYamlNodes = 1000000;
 // to be unique), non-scalar keys, excessive nesting and alias bombs.
 void CheckYamlTree(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
                    long* budget) {
-  auto where = [&](const YAML::Node& at) {
-    std::ostringstream s;
-    s << file;
-    if (at.Mark().line >= 0) s << ":" << at.Mark().line + 1;
-    return s.str();
+  auto at = [&](const YAML::Node& node, const std::string& key_path) {
+    return InputLocation{file, node.Mark().line + 1, 0, key_path};
   };
-  if (--*budget < 0) throw InputError(file + ": too many YAML nodes (recursive or exploding aliases?)");
+  if (--*budget < 0) throw InputError({file}, "too many YAML nodes (recursive or exploding aliases?)");
   if (depth > kMaxYamlDepth) {
-    throw InputError(where(n) + ": key '" + path + "': nested deeper than " + std::to_string(kMaxYamlDepth) +
-                     " levels (recursive alias?)");
+    throw InputError(at(n, path), "nested deeper than " + std::to_string(kMaxYamlDepth) +
+                                      " levels (recursive alias?)");
   }
   if (n.IsMap()) {
     std::set<std::string> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
-      if (!it->first.IsScalar()) throw InputError(where(it->first) + ": key '" + path + "': keys must be plain names");
+      if (!it->first.IsScalar()) throw InputError(at(it->first, path), "keys must be plain names");
       const std::string k = it->first.Scalar();
       const std::string kp = path.empty() ? k : path + "." + k;
-      if (!seen.insert(k).second) throw InputError(where(it->first) + ": key '" + kp + "': duplicate key");
+      if (!seen.insert(k).second) throw InputError(at(it->first, kp), "duplicate key");
       CheckYamlTree(it->second, file, kp, depth + 1, budget);
     }
   } else if (n.IsSequence()) {
@@ -435,22 +419,20 @@ void CheckYamlTree(const YAML::Node& n, const std::string& file, const std::stri
 YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
   try {
     YAML::Node n = YAML::Load(text);
-    if (!n.IsMap()) throw InputError(name + ":1: expected a YAML mapping at the top level");
+    if (!n.IsMap()) throw InputError({name, 1}, "expected a YAML mapping at the top level");
     long budget = kMaxYamlNodes;
     CheckYamlTree(n, name, "", 0, &budget);
     return n;
   } catch (const YAML::Exception& e) {
-    std::ostringstream s;
-    s << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": malformed YAML: " << e.msg;
-    throw InputError(s.str());
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + e.msg);
   }
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  if (const std::string why = MissingReason(path); !why.empty()) throw InputError(path + ": file " + why);
-  if (IsDirectory(path)) throw InputError(path + ": is a directory, not a file");
+  if (const std::string why = MissingReason(path); !why.empty()) throw InputError({path}, "file " + why);
+  if (IsDirectory(path)) throw InputError({path}, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be read");
+  if (!in) throw InputError({path}, "cannot be read");
   std::ostringstream text;
   text << in.rdbuf();
   return LoadYamlString(text.str(), path);

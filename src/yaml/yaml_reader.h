@@ -121,11 +121,12 @@ class YamlMap {
   // Throws InputError for every key that was present but never read.
   void Finish() const;
 
-  // "file:line: key 'a.b.c': message".
+  // InputError at Location(key): "file:line: key 'a.b.c': message".
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
   // Fail() for a missing required key, suggesting the closest unread key of this map.
   [[noreturn]] void FailMissing(const std::string& key, const std::string& message) const;
-  std::string Where(const std::string& key) const;
+  // Where `key` is: this file, the key's line if present (else this map's) and its key path.
+  InputLocation Location(const std::string& key) const;
   std::string KeyPath(const std::string& key) const;
 
  private:

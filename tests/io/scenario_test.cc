@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "controllers/registry.h"
 #include "src/yaml/yaml_reader.h"
 #include "src/sim/simulation.h"
@@ -29,6 +31,20 @@ std::string ErrorOf(const std::string& yaml, const std::vector<std::string>& set
   return "";
 }
 
+// The InputError of a scenario (after --set overrides), or nullopt.
+std::optional<InputError> CaughtOf(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    YAML::Node n = YAML::Load(yaml);
+    for (const auto& s : sets) ApplyOverride(n, s);
+    Scenario sc = ParseScenario(n, "t.yaml");
+    sc.overrides = sets;
+    Simulation sim(sc, MakeTactic);
+  } catch (const InputError& e) {
+    return e;
+  }
+  return std::nullopt;
+}
+
 TEST(ScenarioTest, ValidScenarioParsesWithDefaults) {
   const Scenario s = ParseScenario(YAML::Load(kBase), "t.yaml");
   EXPECT_EQ(s.vehicles.size(), 1u);
@@ -54,6 +70,61 @@ TEST(ScenarioTest, MisspeltKeysNameFileLineAndSuggest) {
   const std::string v = ErrorOf(kBase, {"vehicles.0.postion_m=[1,1,0]"});
   EXPECT_NE(v.find("vehicles.0.postion_m"), std::string::npos) << v;
   EXPECT_NE(v.find("position_m"), std::string::npos) << v;
+}
+
+// The locations of the scenario's errors are data, and so is the context the runner adds: a model
+// file's error is located at the key that named the file, an unknown tactic at its type key, a
+// tactic parameter at its own key, and a key a --set override assigned at the override.
+TEST(ScenarioTest, ErrorsAreLocatedAtTheScenarioKeyAsData) {
+  const auto typo = CaughtOf(std::string(kBase) + "flight: {altitud_m: 1}\n");
+  ASSERT_TRUE(typo);
+  EXPECT_EQ(typo->file(), "t.yaml");
+  EXPECT_EQ(typo->line(), 7);
+  EXPECT_EQ(typo->key_path(), "flight.altitud_m");
+  EXPECT_EQ(typo->message().rfind("unknown key (did you mean 'altitude_m'?)", 0), 0u) << typo->message();
+
+  // A world file is valid MJCF but no vehicle: the model file's error, seen from vehicles.0.model.
+  const auto model = CaughtOf(kBase, {"vehicles.0.model=worlds/lab_4x4.xml"});
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->file(), "t.yaml");
+  EXPECT_EQ(model->key_path(), "vehicles.0.model");
+  EXPECT_EQ(model->where().override_assignment, "vehicles.0.model=worlds/lab_4x4.xml");
+  EXPECT_NE(model->message().find("lab_4x4.xml: a vehicle model needs exactly 4 site actuators"),
+            std::string::npos) << model->message();
+
+  const auto tactic = CaughtOf(std::string(kBase).replace(std::string(kBase).find("hover"), 5, "hovr"));
+  ASSERT_TRUE(tactic);
+  EXPECT_EQ(tactic->line(), 6);
+  EXPECT_EQ(tactic->key_path(), "vehicles.0.tactic.type");
+  EXPECT_NE(tactic->message().find("hover"), std::string::npos) << tactic->message();
+
+  const auto param = CaughtOf(kBase, {"vehicles.0.tactic.params={positon_m: [0, 0, 1]}"});
+  ASSERT_TRUE(param);
+  EXPECT_EQ(param->file(), "t.yaml");
+  EXPECT_EQ(param->key_path(), "vehicles.0.tactic.params.positon_m");
+  EXPECT_EQ(param->where().override_assignment, "vehicles.0.tactic.params={positon_m: [0, 0, 1]}");
+  EXPECT_EQ(param->message().rfind("unknown key", 0), 0u) << param->message();
+  EXPECT_EQ(std::string(param->what()), "t.yaml (--set vehicles.0.tactic.params={positon_m: [0, 0, 1]}): key "
+                                        "'vehicles.0.tactic.params.positon_m': " + param->message());
+}
+
+// Only an error about the overridden key or a key under it, in the scenario file, is attributed to
+// the override; the last matching override wins.
+TEST(ScenarioTest, AttributeToOverrideMatchesKeyPathsNotText) {
+  const std::vector<std::string> sets = {"rates={log_hz: 7}", "rates.log_hz=7", "duration_s=3"};
+  const InputError at_key({"t.yaml", 5, 0, "rates.log_hz"}, "must divide the physics rate");
+  const InputError out = AttributeToOverride(at_key, "t.yaml", sets);
+  EXPECT_EQ(out.where().override_assignment, "rates.log_hz=7");
+  EXPECT_EQ(out.line(), 0);
+  EXPECT_EQ(out.message(), at_key.message());
+  // A sibling whose name extends the key, another file and a message that merely mentions a key.
+  for (const InputError& e : {InputError({"t.yaml", 5, 0, "duration_sx"}, "unknown key"),
+                              InputError({"u.yaml", 5, 0, "duration_s"}, "bad"),
+                              InputError({"t.yaml", 5}, "key 'duration_s': bad")}) {
+    const InputError same = AttributeToOverride(e, "t.yaml", sets);
+    EXPECT_EQ(same.where().override_assignment, "") << e.what();
+    EXPECT_EQ(std::string(same.what()), e.what());
+  }
 }
 
 TEST(ScenarioTest, TacticNamesAndParametersAreValidated) {

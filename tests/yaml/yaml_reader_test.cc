@@ -34,6 +34,57 @@ TEST(YamlReaderTest, UnknownKeyNamesLineAndSuggestsClosest) {
   EXPECT_NE(err.find("did you mean 'radius_m'"), std::string::npos) << err;
 }
 
+// An error's file, line, key path and message are data; what() is composed from them.
+TEST(YamlReaderTest, ErrorsCarryFileLineKeyAndMessageAsData) {
+  YamlMap root = FromText("a: 1\nsection:\n  r: -1\n  raduis: 2\n");
+  root.Number("a", std::nullopt);
+  YamlMap section = root.Map("section");
+  try {
+    section.Number("r", std::nullopt, Range::Positive());
+    ADD_FAILURE() << "r = -1 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "test.yaml");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key_path(), "section.r");
+    EXPECT_EQ(e.message().rfind("must be > 0", 0), 0u) << e.message();
+    EXPECT_EQ(std::string(e.what()), "test.yaml:3: key 'section.r': " + e.message());
+  }
+  try {
+    section.Finish();
+    ADD_FAILURE() << "the unknown key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.key_path(), "section.raduis");
+    EXPECT_EQ(e.message(), "unknown key; valid here: r");
+  }
+  try {
+    LoadYamlString("a: 1\nb: [1, 2\n", "bad.yaml");
+    ADD_FAILURE() << "malformed YAML was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_GT(e.line(), 1);
+    EXPECT_GT(e.where().column, 0);
+    EXPECT_EQ(e.key_path(), "");
+    EXPECT_EQ(std::string(e.what()), "bad.yaml:" + std::to_string(e.line()) + ":" +
+                                         std::to_string(e.where().column) + ": " + e.message());
+  }
+}
+
+// Context is added as data: the outer location replaces the inner one, whose text becomes the
+// message; an empty outer location changes nothing.
+TEST(YamlReaderTest, AnErrorSeenFromTheKeyThatReferredToItsFile) {
+  const InputError inner({"m.xml", 4}, "invalid MJCF: bad");
+  const InputError outer = inner.Within({"s.yaml", 9, 0, "vehicles.0.model"});
+  EXPECT_EQ(outer.file(), "s.yaml");
+  EXPECT_EQ(outer.line(), 9);
+  EXPECT_EQ(outer.key_path(), "vehicles.0.model");
+  EXPECT_EQ(outer.message(), "m.xml:4: invalid MJCF: bad");
+  EXPECT_EQ(std::string(outer.what()), "s.yaml:9: key 'vehicles.0.model': m.xml:4: invalid MJCF: bad");
+  EXPECT_EQ(std::string(inner.Within({}).what()), inner.what());
+  EXPECT_EQ(std::string(InputError("no place").what()), "no place");
+  EXPECT_EQ(InputError("no place").file(), "");
+}
+
 TEST(YamlReaderTest, RangeTypeAndFinitenessErrors) {
   YamlMap m = FromText("r: -1\ns: abc\nt: .nan\nu: 2.5\n");
   EXPECT_NE(ErrorOf([&] { m.Number("r", std::nullopt, Range::Positive()); }).find("must be > 0"),

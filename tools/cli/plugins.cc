@@ -15,7 +15,7 @@ void LoadTactics(const Scenario* scenario) {
   RegisterBuiltinTactics();
   for (const auto& p : PluginPaths()) LoadTacticPlugin(p, "--plugin");
   if (scenario) {
-    for (const auto& p : scenario->plugins) LoadTacticPlugin(p, scenario->plugins_where);
+    for (const auto& p : scenario->plugins) LoadTacticPlugin(p, scenario->plugins_where.ToString());
   }
 }
 
