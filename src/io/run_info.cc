@@ -42,6 +42,22 @@ RunInfo FromJson(const JsonValue& root, const std::string& path) {
     vi.desired_omega_radps = v.NumberAt("desired_omega_radps").value_or(kNaN);
     info.vehicles.push_back(std::move(vi));
   }
+  if (const JsonValue* v = root.Find("video")) {
+    if (!v->IsObject()) throw InputError({path, 0, 0, "video"}, "expected an object");
+    VideoConfig c;
+    c.width = static_cast<int>(v->NumberAt("width").value_or(c.width));
+    c.height = static_cast<int>(v->NumberAt("height").value_or(c.height));
+    c.fps = v->NumberAt("fps").value_or(c.fps);
+    c.playback_speed = v->NumberAt("playback_speed").value_or(c.playback_speed);
+    c.camera = v->StringAt("camera").value_or(c.camera);
+    c.trails = v->BoolAt("trails").value_or(c.trails);
+    c.radii = v->BoolAt("radii").value_or(c.radii);
+    c.overlay = v->BoolAt("overlay").value_or(c.overlay);
+    c.trail_length_s = v->NumberAt("trail_length_s").value_or(c.trail_length_s);
+    c.preset = v->StringAt("preset").value_or(c.preset);
+    c.crf = static_cast<int>(v->NumberAt("crf").value_or(c.crf));
+    info.video = c;
+  }
   return info;
 }
 

@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "src/io/video_config.h"
 
 namespace tacsim {
 
@@ -27,6 +30,7 @@ struct RunInfo {
   std::string target_body;
   double sensing_radius_m = std::numeric_limits<double>::quiet_NaN();  // NaN: n/a
   double comms_radius_m = std::numeric_limits<double>::quiet_NaN();    // NaN: n/a
+  std::optional<VideoConfig> video;  // the scenario's `video:` section, if it had one
 };
 
 // Reads run_info.json; throws InputError naming the file and the missing/bad key.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -245,10 +246,18 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   YamlMap safety = root.OptionalMap("safety");
   ReadSafetyConfig(safety, &s.safety);
 
-  s.aero = node["aero"];
-  root.Skip("aero");
-  s.video = node["video"];
-  root.Skip("video");
+  if (root.Has("aero")) {
+    YamlMap aero = root.Map("aero");
+    s.aero = aero::ReadAeroConfig(aero);
+  } else {
+    root.Skip("aero");
+  }
+  if (root.Has("video")) {
+    YamlMap video = root.Map("video");
+    s.video = ReadVideoConfig(video);
+  } else {
+    root.Skip("video");
+  }
 
   // Defaults shared by every vehicle, then the vehicles.
   VehicleConfig defaults;
@@ -300,6 +309,12 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
     s.vehicles.push_back(std::move(v));
   }
   root.Finish();
+  std::map<std::string, PlantModel> plants;  // each file read once
+  for (VehicleConfig& v : s.vehicles) {
+    auto it = plants.find(v.plant_model_path);
+    if (it == plants.end()) it = plants.emplace(v.plant_model_path, LoadPlantModel(v.plant_model_path)).first;
+    v.plant_model = it->second;
+  }
   return s;
 }
 

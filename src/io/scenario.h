@@ -14,14 +14,18 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "src/aero/aero_config.h"
 #include "src/common/error.h"
+#include "src/io/video_config.h"
 #include "src/safety/safety_config.h"
 #include "src/sensing/comms.h"
 #include "src/estimation/mocap_imu_ekf.h"
 #include "src/sensing/mocap.h"
+#include "src/vehicle/plant_model.h"
 #include "src/vehicle/qball_controller.h"
 
 namespace tacsim {
@@ -78,6 +82,7 @@ struct VehicleConfig {
   std::string params_where;               // "file" for messages
   std::string params_path;                // key path of the params map for messages
   std::string plant_model_path;           // model file for the tactic (default models/plant_thesis.yaml)
+  PlantModel plant_model;                 // read from plant_model_path by LoadScenario (once per file)
   InputLocation model_where;              // the key '...model', for messages about the model file
   InputLocation tactic_where;             // the key '...tactic.type', for an unknown tactic
   std::vector<FaultConfig> faults;
@@ -113,8 +118,11 @@ struct Scenario {
   double sensing_radius_m = 1e9;          // target detection radius [m] (inf by default)
   CommsConfig comms;
   SafetyConfig safety;                    // inter-vehicle safety layer (src/safety)
-  YAML::Node aero;                        // read by src/aero (absent: all off)
-  YAML::Node video;                       // read by src/render (video options)
+  // The rotor wake, ground effect, drag and turbulence (src/aero); absent: no aero effects at all.
+  std::optional<aero::AeroConfig> aero;
+  // How `tacsim run --video` and `tacsim render` film the run, unless their flags say otherwise;
+  // absent: the built-in defaults. Kept in run_info.json for `render`.
+  std::optional<VideoConfig> video;
   // Tactic plug-in libraries (`plugins: [path]`, relative to the scenario file), loaded by the
   // CLI before the run (src/tactic/plugin.h); plugins_where names the key in messages.
   std::vector<std::string> plugins;

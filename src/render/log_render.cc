@@ -55,7 +55,7 @@ std::array<double, 4> QuatFromRollPitchYaw(double roll, double pitch, double yaw
           cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy};
 }
 
-int64_t RenderRunDirectory(const std::string& dir, const VideoOptions& options,
+int64_t RenderRunDirectory(const std::string& dir, const VideoConfig& options,
                            const std::string& out_path) {
   namespace fs = std::filesystem;
   const fs::path root(dir);

@@ -20,7 +20,7 @@ std::array<double, 4> QuatFromRollPitchYaw(double roll_rad, double pitch_rad, do
 
 // Renders DIR into `out_path` (DIR/video.mp4 if empty). Returns the number of frames written.
 // Throws InputError for a missing/malformed run directory, std::runtime_error if encoding fails.
-int64_t RenderRunDirectory(const std::string& dir, const VideoOptions& options,
+int64_t RenderRunDirectory(const std::string& dir, const VideoConfig& options,
                            const std::string& out_path);
 
 }  // namespace tacsim::render

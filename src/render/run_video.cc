@@ -50,7 +50,7 @@ FrameInfo FrameInfoOf(const Simulation& sim, const RunInfo& /*info*/) {
   return f;
 }
 
-std::function<void()> AttachVideo(Simulation& sim, const VideoOptions& options,
+std::function<void()> AttachVideo(Simulation& sim, const VideoConfig& options,
                                   const std::string& path) {
   auto info = std::make_shared<RunInfo>(ParseRunInfo(RunInfoJson(sim), "run_info"));
   auto rec = std::make_shared<VideoRecorder>(sim.model(), *info, options, path);

@@ -19,7 +19,7 @@ FrameInfo FrameInfoOf(const Simulation& sim, const RunInfo& info);
 // Adds a step observer to `sim` that records a video into `path`; returns the finisher to call
 // after the run (it throws std::runtime_error if ffmpeg failed). Rendering reads the simulation
 // only. Throws InputError for bad options, std::runtime_error if OSMesa/ffmpeg cannot start.
-std::function<void()> AttachVideo(Simulation& sim, const VideoOptions& options,
+std::function<void()> AttachVideo(Simulation& sim, const VideoConfig& options,
                                   const std::string& path);
 
 }  // namespace tacsim::render

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "src/io/run_info.h"
+#include "src/io/video_config.h"
 #include "src/yaml/yaml_reader.h"
 
 namespace tacsim::render {
@@ -45,26 +46,6 @@ struct FrameInfo {
   std::vector<VehicleFrameInfo> vehicles;
 };
 
-struct VideoOptions {
-  int width = 1280;              // [px], even
-  int height = 720;              // [px], even
-  double fps = 30.0;             // [frames/s] of the video
-  double playback_speed = 1.0;   // simulated seconds per video second
-  std::string camera = "top";    // top | orbit | chase | chase:NAME | MJCF camera name
-  bool trails = true;
-  bool radii = true;
-  bool overlay = true;
-  double trail_length_s = 30.0;  // [s] simulated time covered by a trail
-  std::string preset = "veryfast";  // libx264 preset
-  int crf = 23;                     // libx264 quality (0..51)
-};
-
-// Reads a `video:` map: width, height, fps, playback_speed, camera, trails, radii, overlay,
-// trail_length_s, preset, crf (all optional, defaults above). Calls map.Finish().
-VideoOptions ReadVideoOptions(YamlMap& map);
-// Throws InputError if options are out of range (odd size, fps <= 0, ...).
-void ValidateVideoOptions(const VideoOptions& options);
-
 // Overlay text of a frame: left column labels, right column values (mjr_overlay's two columns).
 void FormatOverlay(const FrameInfo& info, double playback_speed, std::string* left,
                    std::string* right);
@@ -73,7 +54,7 @@ class VideoRecorder {
  public:
   // Throws InputError for bad options or names (vehicle body, target body, camera) not in `m`,
   // std::runtime_error if OSMesa or ffmpeg cannot start. `m` must outlive the recorder.
-  VideoRecorder(const mjModel* m, const RunInfo& run, const VideoOptions& options,
+  VideoRecorder(const mjModel* m, const RunInfo& run, const VideoConfig& options,
                 const std::string& path);
   ~VideoRecorder();
   VideoRecorder(const VideoRecorder&) = delete;
@@ -92,7 +73,7 @@ class VideoRecorder {
   int64_t SlotsDue(double sim_time_s) const;
 
   const mjModel* model_;
-  VideoOptions options_;
+  VideoConfig options_;
   std::vector<int> vehicle_bodies_;
   int target_body_ = -1;
   std::vector<double> desired_radii_m_;

@@ -40,11 +40,9 @@ void AeroWrenchSource::Apply(double /*t_s*/, double dt_s, const std::vector<Vehi
 }
 
 std::unique_ptr<WrenchSource> MakeAeroWrenchSource(const Scenario& scenario) {
-  if (!scenario.aero.IsDefined() || scenario.aero.IsNull()) return nullptr;
-  YamlMap m(scenario.aero, scenario.path, "aero");
-  const aero::AeroConfig cfg = aero::ReadAeroConfig(m);
+  if (!scenario.aero) return nullptr;
   // Its own random stream, decorrelated from the mocap and comms streams.
-  return std::make_unique<AeroWrenchSource>(cfg, DeriveSeed(scenario.seed, kAeroSeeds));
+  return std::make_unique<AeroWrenchSource>(*scenario.aero, DeriveSeed(scenario.seed, kAeroSeeds));
 }
 
 }  // namespace tacsim

@@ -25,8 +25,8 @@ class AeroWrenchSource : public WrenchSource {
   std::vector<aero::Wrench> wrenches_;
 };
 
-// The scenario's `aero:` section read and validated (throws InputError naming file, line and
-// key); nullptr when the section is absent (no aero effects at all, as before src/aero).
+// The source of the scenario's `aero:` section (read and validated by LoadScenario); nullptr when
+// the section is absent (no aero effects at all).
 std::unique_ptr<WrenchSource> MakeAeroWrenchSource(const Scenario& scenario);
 
 }  // namespace tacsim

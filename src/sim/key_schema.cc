@@ -19,6 +19,7 @@ std::string SchemaScenarioYaml(const std::string& tactic, const std::string& par
          "comms: {}\n"
          "crash: {}\n"
          "aero: {}\n"
+         "video: {}\n"
          "vehicle_defaults:\n"
          "  model: models/qball_x4.xml\n"
          "  plant_model: models/plant_thesis.yaml\n"

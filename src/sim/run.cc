@@ -44,6 +44,15 @@ std::string RunInfoJson(const Simulation& sim) {
   if (sim.has_target()) o << ",\n  \"target_body\": \"target\"";
   if (sc.sensing_radius_m < 1e8) o << ",\n  \"sensing_radius_m\": " << JsonNumber(sc.sensing_radius_m);
   if (sc.comms.radius_m < 1e8) o << ",\n  \"comms_radius_m\": " << JsonNumber(sc.comms.radius_m);
+  if (const auto& v = sc.video) {  // read back by LoadRunInfo, for `tacsim render`
+    auto flag = [](bool b) { return b ? "true" : "false"; };
+    o << ",\n  \"video\": {\"width\": " << v->width << ", \"height\": " << v->height
+      << ", \"fps\": " << JsonNumber(v->fps) << ", \"playback_speed\": " << JsonNumber(v->playback_speed)
+      << ", \"camera\": " << JsonString(v->camera) << ", \"trails\": " << flag(v->trails)
+      << ", \"radii\": " << flag(v->radii) << ", \"overlay\": " << flag(v->overlay)
+      << ", \"trail_length_s\": " << JsonNumber(v->trail_length_s) << ", \"preset\": " << JsonString(v->preset)
+      << ", \"crf\": " << v->crf << "}";
+  }
   o << "\n}\n";
   return o.str();
 }

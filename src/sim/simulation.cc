@@ -96,7 +96,6 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   }
 
   const int n = static_cast<int>(scenario_.vehicles.size());
-  std::map<std::string, PlantModel> plants;
   vehicles_.resize(n);
   for (int i = 0; i < n; ++i) {
     const VehicleConfig& cfg = scenario_.vehicles[i];
@@ -120,8 +119,6 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     std::sort(v.faults.begin(), v.faults.end(),
               [](const FaultConfig& a, const FaultConfig& b) { return a.time_s < b.time_s; });
 
-    auto it = plants.find(cfg.plant_model_path);
-    if (it == plants.end()) it = plants.emplace(cfg.plant_model_path, LoadPlantModel(cfg.plant_model_path)).first;
     TacticContext ctx;
     ctx.self_index = i;
     ctx.team_size = n;
@@ -130,7 +127,7 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     ctx.period_s = scenario_.rates.tactic_period_s;
     ctx.inner_period_s = 1.0 / scenario_.rates.low_level_hz;
     ctx.cruise_altitude_m = scenario_.cruise_altitude_m;
-    ctx.plant = it->second;
+    ctx.plant = cfg.plant_model;
     YamlMap params = cfg.tactic_params.IsDefined() && !cfg.tactic_params.IsNull()
                          ? YamlMap(cfg.tactic_params, cfg.params_where, cfg.params_path)
                          : YamlMap::Empty(cfg.params_where, "vehicles." + std::to_string(i) + ".tactic.params");

@@ -29,12 +29,8 @@ void Simulation::SafetyBuild() {
   if (!c.enabled) return;
   // Cells of the largest separation kept; queries widen by the reaches of the predictions.
   const double cell = c.radius_m + c.max_stale_margin_m;
-  std::map<std::string, PlantModel> plants;
   for (int i = 0; i < n; ++i) {
-    const std::string& path = scenario_.vehicles[i].plant_model_path;
-    auto it = plants.find(path);
-    if (it == plants.end()) it = plants.emplace(path, LoadPlantModel(path)).first;
-    vehicles_[i].safety = std::make_unique<SafetyFilter>(c, it->second, i);
+    vehicles_[i].safety = std::make_unique<SafetyFilter>(c, scenario_.vehicles[i].plant_model, i);
     vehicles_[i].known = std::make_unique<NeighbourTable>(n, cell);
   }
   safety_comms_ = std::make_unique<CommsChannel>(scenario_.comms, n, DeriveSeed(scenario_.seed, kSafetySeeds));

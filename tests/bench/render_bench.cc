@@ -90,7 +90,7 @@ void BM_VideoRecorder(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   Simulation& sim = Team10();
   const RunInfo info = ParseRunInfo(RunInfoJson(sim), "run_info");
-  render::VideoOptions o;
+  VideoConfig o;
   o.width = w;
   o.height = h;
   o.fps = 30;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "controllers/registry.h"
@@ -125,6 +127,58 @@ TEST(ScenarioTest, AttributeToOverrideMatchesKeyPathsNotText) {
     EXPECT_EQ(same.where().override_assignment, "") << e.what();
     EXPECT_EQ(std::string(same.what()), e.what());
   }
+}
+
+// `aero:`, `video:` and the plant model files are read into typed configs by the loader, so their
+// errors come from ParseScenario and the runner gets values, not YAML.
+TEST(ScenarioTest, AeroVideoAndPlantModelsAreReadAtLoad) {
+  const Scenario none = ParseScenario(YAML::Load(kBase), "t.yaml");
+  EXPECT_FALSE(none.aero);
+  EXPECT_FALSE(none.video);
+  const Scenario s = ParseScenario(
+      YAML::Load(std::string(kBase) + "aero: {rotor_radius_m: 0.2, wake: {enabled: false}}\n"
+                                      "video: {width: 64, camera: orbit}\n"),
+      "t.yaml");
+  ASSERT_TRUE(s.aero);
+  EXPECT_DOUBLE_EQ(s.aero->rotor_radius_m, 0.2);
+  EXPECT_FALSE(s.aero->wake.enabled);
+  EXPECT_TRUE(s.aero->drag.enabled);
+  ASSERT_TRUE(s.video);
+  EXPECT_EQ(s.video->width, 64);
+  EXPECT_EQ(s.video->height, 720);
+  EXPECT_EQ(s.video->camera, "orbit");
+  auto error = [](const std::string& extra) -> std::optional<InputError> {
+    try {
+      ParseScenario(YAML::Load(std::string(kBase) + extra), "t.yaml");
+    } catch (const InputError& e) {
+      return e;
+    }
+    return std::nullopt;
+  };
+  const auto aero = error("aero:\n  wake: {enabld: false}\n");
+  ASSERT_TRUE(aero);
+  EXPECT_EQ(aero->line(), 8);
+  EXPECT_EQ(aero->key_path(), "aero.wake.enabld");
+  const auto video = error("video: {widht: 3}\n");
+  ASSERT_TRUE(video);
+  EXPECT_EQ(video->line(), 7);
+  EXPECT_EQ(video->key_path(), "video.widht");
+  EXPECT_NE(video->message().find("did you mean 'width'"), std::string::npos) << video->message();
+  ASSERT_TRUE(error("video: 3\n"));
+
+  // A plant model file of its own: the numbers reach the vehicle's config.
+  const std::string plant = (std::filesystem::temp_directory_path() / "tacsim_scenario_plant.yaml").string();
+  std::ofstream(plant) << "x: {num: [2.5], den: [1, 3, 2]}\ny: {num: [0.5], den: [1, 1, 0.25]}\n";
+  const Scenario p = ParseScenario(YAML::Load(std::string(kBase) + "vehicle_defaults: {plant_model: " + plant + "}\n"),
+                                   "t.yaml");
+  EXPECT_DOUBLE_EQ(p.vehicles[0].plant_model.x.b, 2.5);
+  EXPECT_DOUBLE_EQ(p.vehicles[0].plant_model.y.a0, 0.25);
+  std::ofstream(plant) << "x: {num: [2.5], den: [1, -3, 2]}\ny: {num: [0.5], den: [1, 1, 0.25]}\n";
+  const auto unstable = error("vehicle_defaults: {plant_model: " + plant + "}\n");
+  ASSERT_TRUE(unstable);
+  EXPECT_EQ(unstable->file(), plant);
+  EXPECT_EQ(unstable->key_path(), "x.den");
+  std::filesystem::remove(plant);
 }
 
 TEST(ScenarioTest, TacticNamesAndParametersAreValidated) {

@@ -142,7 +142,7 @@ TEST_F(CameraRigTest, RenderedFramesAreNotEmptyAndTheChasedVehicleIsCentred) {
   for (const char* name : {"orbit", "chase:uav0"}) {
     const std::string cam = name;
     SCOPED_TRACE(cam);
-    VideoOptions o;
+    VideoConfig o;
     o.width = 160;
     o.height = 120;
     o.fps = 10;

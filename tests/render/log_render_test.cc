@@ -32,7 +32,7 @@ TEST(QuatFromRollPitchYawTest, MatchesRzRyRxProduct) {
 TEST(RenderRunDirectoryTest, VideoLastsTheRunDividedByTheSpeed) {
   const std::string dir = testing::MakeTempDir("logrender");
   testing::WriteSyntheticRun(dir, 4.0, false);
-  VideoOptions o;
+  VideoConfig o;
   o.width = 160;
   o.height = 120;
   o.fps = 5;
@@ -50,7 +50,7 @@ TEST(RenderRunDirectoryTest, VideoLastsTheRunDividedByTheSpeed) {
 }
 
 TEST(RenderRunDirectoryTest, MissingDirectoryIsBadInput) {
-  EXPECT_THROW(RenderRunDirectory("/nonexistent/run", VideoOptions{}, ""), InputError);
+  EXPECT_THROW(RenderRunDirectory("/nonexistent/run", VideoConfig{}, ""), InputError);
 }
 
 }  // namespace

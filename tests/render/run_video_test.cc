@@ -21,7 +21,7 @@ TEST(RunVideoTest, RecordingTheRunnerDoesNotChangeItsResult) {
   Simulation plain(sc, MakeTactic);
   plain.Run();
   Simulation recorded(sc, MakeTactic);
-  VideoOptions o;
+  VideoConfig o;
   o.width = 160;
   o.height = 120;
   o.fps = 10;

@@ -41,8 +41,8 @@ void Simulate(const mjModel* m, mjData* d, int steps, VideoRecorder* rec) {
 // Each test gets its own temp dir with the scene loaded and one mjData.
 class VideoRecorderTest : public testing::SceneTest {};
 
-VideoOptions SmallOptions() {
-  VideoOptions o;
+VideoConfig SmallOptions() {
+  VideoConfig o;
   o.width = 160;
   o.height = 120;
   o.fps = 10;
@@ -75,7 +75,7 @@ TEST_F(VideoRecorderTest, FrameCountSizeAndDurationMatchTheSimulatedTime) {
 }
 
 TEST_F(VideoRecorderTest, PlaybackSpeedAndCoarseStepsKeepTheVideoClock) {
-  VideoOptions o = SmallOptions();
+  VideoConfig o = SmallOptions();
   o.playback_speed = 4.0;  // 4 s of simulation per video second
   {
     VideoRecorder rec(m_, testing::SceneRunInfo(), o, tmp_ + "/fast.mp4");
@@ -108,7 +108,7 @@ TEST_F(VideoRecorderTest, RecordingDoesNotChangeTheSimulation) {
   mjData* recorded = mj_makeData(m_);
   Simulate(m_, plain, 300, nullptr);
   {
-    VideoOptions o = SmallOptions();
+    VideoConfig o = SmallOptions();
     o.fps = 30;
     VideoRecorder rec(m_, testing::SceneRunInfo(), o, tmp_ + "/d.mp4");
     Simulate(m_, recorded, 300, &rec);
@@ -123,10 +123,10 @@ TEST_F(VideoRecorderTest, RecordingDoesNotChangeTheSimulation) {
 }
 
 TEST_F(VideoRecorderTest, RejectsBadOptionsAndNames) {
-  VideoOptions odd = SmallOptions();
+  VideoConfig odd = SmallOptions();
   odd.width = 161;
   EXPECT_THROW(VideoRecorder(m_, testing::SceneRunInfo(), odd, tmp_ + "/x.mp4"), InputError);
-  VideoOptions cam = SmallOptions();
+  VideoConfig cam = SmallOptions();
   cam.camera = "nosuchcam";
   EXPECT_THROW(VideoRecorder(m_, testing::SceneRunInfo(), cam, tmp_ + "/x.mp4"), InputError);
   cam.camera = "chase:uav9";

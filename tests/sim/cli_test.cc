@@ -211,6 +211,66 @@ TEST_F(CliTest, OverridesAreNamedInsteadOfALine) {
   ExpectInputError(f, "--set sensing.radius=3", {"sensing.radius", "did you mean 'radius_m'"});
 }
 
+// Every section is read when the scenario is loaded: a misspelt key anywhere, `video:` and `aero:`
+// included, fails before anything is built.
+TEST_F(CliTest, MisspeltKeysOfEverySectionFailAtLoad) {
+  ExpectInputError(Write("v.yaml", std::string(kValid) + "video: {widht: 3}\n"), "",
+                   {"v.yaml:10", "key 'video.widht'", "unknown key", "did you mean 'width'"});
+  ExpectInputError(Write("w.yaml", std::string(kValid) + "video: {width: 65}\n"), "",
+                   {"w.yaml:10", "key 'video.width'", "even"});
+  ExpectInputError(Write("a.yaml", std::string(kValid) + "aero:\n  wake: {enabld: false}\n"), "",
+                   {"a.yaml:11", "key 'aero.wake.enabld'", "did you mean 'enabled'"});
+  // `compose` only loads the scenario: it fails the same way.
+  const CliResult r = RunTacsim("compose " + Write("c.yaml", std::string(kValid) + "video: {fsp: 5}\n") +
+                                " -o " + (dir_ / "scene.xml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("c.yaml:10: key 'video.fsp'"), std::string::npos) << r.output;
+}
+
+// ffprobe's width,height of a video's first stream ("" if it cannot be read).
+std::string VideoSize(const fs::path& video) {
+  const std::string cmd = "ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 " +
+                          video.string() + " 2>&1";
+  std::string out;
+  if (std::FILE* p = popen(cmd.c_str(), "r")) {
+    std::array<char, 256> buf;
+    size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+// The scenario's `video:` section gives the defaults of `run --video` and of `render` (through the
+// run's run_info.json); a flag overrides its one field.
+TEST_F(CliTest, TheScenariosVideoSectionTakesEffectAndFlagsOverrideIt) {
+  const std::string f = Write("v.yaml", std::string(kValid) + "video: {width: 64, height: 48, fps: 4, preset: ultrafast}\n");
+  const fs::path out = dir_ / "out";
+  CliResult r = RunTacsim("run " + f + " --out " + out.string() + " --video " + (out / "a.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(VideoSize(out / "a.mp4"), "64,48");
+  r = RunTacsim("run " + f + " --out " + out.string() + " --video " + (out / "b.mp4").string() +
+                " --video-height 32");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(VideoSize(out / "b.mp4"), "64,32");
+  r = RunTacsim("render " + out.string() + " -o " + (out / "c.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(VideoSize(out / "c.mp4"), "64,48");
+  r = RunTacsim("render " + out.string() + " --width 32 -o " + (out / "d.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(VideoSize(out / "d.mp4"), "32,48");
+  // Without a section the built-in defaults hold.
+  const std::string plain = Write("p.yaml", kValid);
+  r = RunTacsim("run " + plain + " --out " + out.string() + " --video " + (out / "e.mp4").string() +
+                " --video-width 80 --video-height 60 --video-fps 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(VideoSize(out / "e.mp4"), "80,60");
+  r = RunTacsim("render " + out.string() + " --fps 2 -o " + (out / "f.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(VideoSize(out / "f.mp4"), "1280,720");
+}
+
 TEST_F(CliTest, OutputFolderThatIsAFileIsBadInput) {
   const std::string f = Write("ok.yaml", kValid);
   const std::string file = Write("taken", "x");

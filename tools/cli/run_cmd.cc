@@ -20,7 +20,7 @@ void AddRunCommand(CLI::App& app) {
     std::string scenario, out = "out/run";
     std::vector<std::string> sets;
     std::string video;
-    render::VideoOptions video_options;
+    VideoFlags video_flags;
     bool report = false;
     int threads = -1;
   };
@@ -30,13 +30,13 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--out,-o", args->out, "output folder")->capture_default_str();
   cmd->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--video", args->video, "record an H.264 video of the run into FILE (.mp4)");
-  cmd->add_option("--video-width", args->video_options.width, "video width [px]")->capture_default_str();
-  cmd->add_option("--video-height", args->video_options.height, "video height [px]")->capture_default_str();
-  cmd->add_option("--video-fps", args->video_options.fps, "video frame rate [1/s]")->capture_default_str();
-  cmd->add_option("--video-speed", args->video_options.playback_speed,
-                  "simulated seconds per video second")->capture_default_str();
-  cmd->add_option("--video-camera", args->video_options.camera,
-                  "top | orbit | chase | chase:NAME | MJCF camera")->capture_default_str();
+  // Defaults: the scenario's `video:` section, else the values shown.
+  VideoFlags& vf = args->video_flags;
+  vf.Add(cmd, "--video-width", &VideoConfig::width, "video width [px] (default: the scenario's video.width)");
+  vf.Add(cmd, "--video-height", &VideoConfig::height, "video height [px]");
+  vf.Add(cmd, "--video-fps", &VideoConfig::fps, "video frame rate [1/s]");
+  vf.Add(cmd, "--video-speed", &VideoConfig::playback_speed, "simulated seconds per video second");
+  vf.Add(cmd, "--video-camera", &VideoConfig::camera, "top | orbit | chase | chase:NAME | MJCF camera");
   cmd->add_option("--threads", args->threads,
                   "threads for the per-vehicle work (default: the scenario's `threads`, else the number of cores); "
                   "any count gives the same outputs")
@@ -51,10 +51,9 @@ void AddRunCommand(CLI::App& app) {
     opt.out_dir = args->out;
     opt.progress = true;
     if (!args->video.empty()) {
-      render::ValidateVideoOptions(args->video_options);  // bad options fail before the run
-      opt.attach = [args](Simulation& sim) {
-        return render::AttachVideo(sim, args->video_options, args->video);
-      };
+      const VideoConfig video = args->video_flags.Over(sc.video.value_or(VideoConfig{}));
+      ValidateVideoConfig(video);  // bad options fail before the run
+      opt.attach = [args, video](Simulation& sim) { return render::AttachVideo(sim, video, args->video); };
     }
     const RunResult r = RunToDirectory(sc, MakeTactic, opt);
     std::fprintf(stderr, "%s: %.1f s simulated in %.2f s (%.1fx real time) -> %s\n", sc.name.c_str(),
