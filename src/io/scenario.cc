@@ -12,38 +12,6 @@
 namespace tacsim {
 namespace fs = std::filesystem;
 
-namespace {
-
-// The sine motion's lateral direction: perpendicular to the drift in the xy plane (+y if none).
-Eigen::Vector3d SineLateral(const Eigen::Vector3d& drift_mps) {
-  const Eigen::Vector3d lateral(-drift_mps.y(), drift_mps.x(), 0.0);
-  return lateral.norm() > 1e-12 ? Eigen::Vector3d(lateral.normalized()) : Eigen::Vector3d::UnitY();
-}
-
-}  // namespace
-
-Eigen::Vector3d TargetConfig::PositionAt(double t_s) const {
-  const double t = std::max(0.0, t_s - start_s);
-  Eigen::Vector3d p = position_m;
-  if (motion == Motion::kLine || motion == Motion::kSine) p += velocity_mps * t;
-  if (motion == Motion::kSine) {
-    p += SineLateral(velocity_mps) * amplitude_m * std::sin(2.0 * std::numbers::pi * frequency_hz * t);
-  }
-  return p;
-}
-
-Eigen::Vector3d TargetConfig::VelocityAt(double t_s) const {
-  if (t_s < start_s || (motion != Motion::kLine && motion != Motion::kSine)) {
-    return Eigen::Vector3d::Zero();
-  }
-  Eigen::Vector3d v = velocity_mps;
-  if (motion == Motion::kSine) {
-    const double w = 2.0 * std::numbers::pi * frequency_hz;
-    v += SineLateral(velocity_mps) * amplitude_m * w * std::cos(w * (t_s - start_s));
-  }
-  return v;
-}
-
 std::string ResolveDataPath(const std::string& path, const std::string& relative_to_file) {
   if (fs::path(path).is_absolute()) return path;
   const fs::path base = fs::path(relative_to_file).parent_path();
@@ -150,16 +118,109 @@ int RatioOrFail(YamlMap& m, const std::string& key, double physics_hz, double ra
   return static_cast<int>(r);
 }
 
-}  // namespace
-
-const char* FaultTypeName(FaultType type) {
-  switch (type) {
-    case FaultType::kMotorOff: return "motor_off";
-    case FaultType::kAllMotorsOff: return "all_motors_off";
-    case FaultType::kRemove: return "remove";
+// `plugins:` (a list of library paths, relative to the scenario file).
+void ReadPlugins(YamlMap& root, const std::string& file, Scenario* s) {
+  if (!root.Has("plugins")) return;
+  const YAML::Node list = root.node()["plugins"];
+  if (!list.IsSequence()) root.Fail("plugins", "expected a list of plug-in library paths");
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].IsScalar()) root.Fail("plugins", "entry " + std::to_string(i) + " is not a path");
+    const std::string p = list[i].Scalar();
+    s->plugins.push_back(ResolveDataPath(p, file));
+    if (const std::string why = MissingReason(s->plugins.back()); !why.empty()) {
+      root.Fail("plugins", "plug-in library " + why + ": " + p);
+    }
   }
-  return "unknown";
+  s->plugins_where = root.Location("plugins");
+  root.Skip("plugins");
 }
+
+// `rates:`; every clock must divide the physics rate into whole steps.
+Rates ReadRates(YamlMap& m) {
+  Rates r;
+  r.physics_hz = m.Integer("physics_hz", r.physics_hz, Range::Closed(100, 20000));
+  r.low_level_hz = m.Integer("low_level_hz", r.low_level_hz, Range::Closed(1, 20000));
+  r.tactic_period_s = m.Number("tactic_period_s", r.tactic_period_s, {0.0, 60.0, true, false});
+  r.log_hz = m.Integer("log_hz", r.log_hz, Range::Closed(1, 20000));
+  r.integrator = m.String("integrator", r.integrator, {"Euler", "RK4", "implicit"});
+  if (r.physics_hz < 500) {
+    m.Fail("physics_hz", "must be >= 500 Hz: the motor lag filter is integrated explicitly (timestep <= 2 ms)");
+  }
+  RatioOrFail(m, "low_level_hz", r.physics_hz, r.low_level_hz);
+  RatioOrFail(m, "log_hz", r.physics_hz, r.log_hz);
+  RatioOrFail(m, "tactic_period_s", r.physics_hz, 1.0 / r.tactic_period_s);
+  m.Finish();
+  return r;
+}
+
+// `flight:` (altitude, take-off phase, climb rate), which must end before duration_s.
+void ReadFlight(YamlMap& root, Scenario* s) {
+  YamlMap flight = root.OptionalMap("flight");
+  s->cruise_altitude_m = flight.Number("altitude_m", s->cruise_altitude_m, Range::Closed(0.2, 100));
+  s->takeoff_s = flight.Number("takeoff_s", s->takeoff_s, Range::NonNegative());
+  s->climb_rate_mps = flight.Number("climb_rate_mps", s->climb_rate_mps, Range::Positive());
+  flight.Finish();
+  if (s->takeoff_s >= s->duration_s) root.Fail("duration_s", "must be longer than flight.takeoff_s");
+}
+
+// `crash:` (the tilt and floor tests).
+void ReadCrash(YamlMap& m, Scenario* s) {
+  s->crash_tilt_rad = m.Number("tilt_rad", s->crash_tilt_rad, Range::Closed(0.1, 3.2));
+  s->min_airborne_z_m = m.Number("min_airborne_z_m", s->min_airborne_z_m, Range::Positive());
+  m.Finish();
+}
+
+// An optional section read into its typed config by `read` (nullopt when absent or null).
+template <typename Config, typename Reader>
+std::optional<Config> ReadOptionalSection(YamlMap& root, const std::string& key, const Reader& read) {
+  if (!root.Has(key)) {
+    root.Skip(key);
+    return std::nullopt;
+  }
+  YamlMap m = root.Map(key);
+  return read(m);
+}
+
+// vehicles[i]: `defaults` with the entry's own keys; names are unique (`names` holds the earlier
+// ones), and the mocap rate must fit the physics clock.
+VehicleConfig ReadVehicle(YamlMap& m, size_t i, const VehicleConfig& defaults, const std::string& file,
+                          const Rates& rates, std::set<std::string>* names) {
+  VehicleConfig v = defaults;
+  v.params_where = file;
+  v.name = m.String("name", "uav" + std::to_string(i + 1));
+  if (v.name.empty() || v.name.find_first_of(" ./,\"'") != std::string::npos) {
+    m.Fail("name", "vehicle names must be non-empty without spaces, dots, slashes, commas or quotes");
+  }
+  if (!names->insert(v.name).second) m.Fail("name", "duplicate vehicle name '" + v.name + "'");
+  v.position_m = m.Vec3("position_m", std::nullopt);
+  if (v.position_m.z() < 0.0) m.Fail("position_m", "z must be >= 0 (height above the floor)");
+  v.yaw_rad = m.Number("yaw_rad", 0.0, Range::Closed(-2 * std::numbers::pi, 2 * std::numbers::pi));
+  ReadVehicleCommon(m, file, &v);
+  ReadVehicleSafety(m, &v.safety_enabled);
+  for (auto& fm : m.MapList("faults", true)) v.faults.push_back(ReadFaultConfig(fm));
+  if (v.tactic.empty()) m.Fail("tactic", "no tactic: give vehicles[i].tactic.type or vehicle_defaults.tactic.type");
+  m.Finish();
+  // Frames are captured at the first physics step at or after each frame instant, so any rate up
+  // to the physics rate works (a 240 Hz system on the 1 kHz clock jitters by under 1 ms).
+  if (v.mocap.rate_hz < 1.0 || v.mocap.rate_hz > rates.physics_hz) {
+    m.Fail("mocap", "mocap.rate_hz must be within [1, physics_hz " +
+                        std::to_string(static_cast<int>(rates.physics_hz)) + "] (got " +
+                        std::to_string(v.mocap.rate_hz) + ")");
+  }
+  return v;
+}
+
+// Reads each vehicle's plant model file, each file once.
+void LoadPlantModels(std::vector<VehicleConfig>* vehicles) {
+  std::map<std::string, PlantModel> plants;
+  for (VehicleConfig& v : *vehicles) {
+    auto it = plants.find(v.plant_model_path);
+    if (it == plants.end()) it = plants.emplace(v.plant_model_path, LoadPlantModel(v.plant_model_path)).first;
+    v.plant_model = it->second;
+  }
+}
+
+}  // namespace
 
 Scenario ParseScenario(YAML::Node node, const std::string& file) {
   YamlMap root(node, file, "");
@@ -173,91 +234,30 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   if (const std::string why = MissingReason(s.world_path); !why.empty()) {
     root.Fail("world", "world file " + why + ": " + world);
   }
-  if (root.Has("plugins")) {
-    const YAML::Node list = root.node()["plugins"];
-    if (!list.IsSequence()) root.Fail("plugins", "expected a list of plug-in library paths");
-    for (size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].IsScalar()) root.Fail("plugins", "entry " + std::to_string(i) + " is not a path");
-      const std::string p = list[i].Scalar();
-      s.plugins.push_back(ResolveDataPath(p, file));
-      if (const std::string why = MissingReason(s.plugins.back()); !why.empty()) {
-        root.Fail("plugins", "plug-in library " + why + ": " + p);
-      }
-    }
-    s.plugins_where = root.Location("plugins");
-    root.Skip("plugins");
-  }
+  ReadPlugins(root, file, &s);
   s.duration_s = root.Number("duration_s", std::nullopt, {0.0, 1e6, true, false});
   s.seed = static_cast<uint64_t>(root.Number("seed", 1.0, Range::Closed(0, 9.0e15)));
-
   s.threads = root.Integer("threads", s.threads, Range::Closed(0, Scenario::kMaxThreads));
   s.physics_worlds_where = root.Location("physics_worlds");
   s.physics_worlds = root.String("physics_worlds", std::string("per_vehicle"), {"per_vehicle", "shared"}) == "shared"
                          ? Scenario::PhysicsWorlds::kShared
                          : Scenario::PhysicsWorlds::kPerVehicle;
   YamlMap rates = root.OptionalMap("rates");
-  s.rates.physics_hz = rates.Integer("physics_hz", s.rates.physics_hz, Range::Closed(100, 20000));
-  s.rates.low_level_hz = rates.Integer("low_level_hz", s.rates.low_level_hz, Range::Closed(1, 20000));
-  s.rates.tactic_period_s = rates.Number("tactic_period_s", s.rates.tactic_period_s, {0.0, 60.0, true, false});
-  s.rates.log_hz = rates.Integer("log_hz", s.rates.log_hz, Range::Closed(1, 20000));
-  s.rates.integrator = rates.String("integrator", s.rates.integrator, {"Euler", "RK4", "implicit"});
-  if (s.rates.physics_hz < 500) {
-    rates.Fail("physics_hz", "must be >= 500 Hz: the motor lag filter is integrated explicitly (timestep <= 2 ms)");
-  }
-  RatioOrFail(rates, "low_level_hz", s.rates.physics_hz, s.rates.low_level_hz);
-  RatioOrFail(rates, "log_hz", s.rates.physics_hz, s.rates.log_hz);
-  RatioOrFail(rates, "tactic_period_s", s.rates.physics_hz, 1.0 / s.rates.tactic_period_s);
-  rates.Finish();
-
-  YamlMap flight = root.OptionalMap("flight");
-  s.cruise_altitude_m = flight.Number("altitude_m", s.cruise_altitude_m, Range::Closed(0.2, 100));
-  s.takeoff_s = flight.Number("takeoff_s", s.takeoff_s, Range::NonNegative());
-  s.climb_rate_mps = flight.Number("climb_rate_mps", s.climb_rate_mps, Range::Positive());
-  flight.Finish();
-  if (s.takeoff_s >= s.duration_s) root.Fail("duration_s", "must be longer than flight.takeoff_s");
-
+  s.rates = ReadRates(rates);
+  ReadFlight(root, &s);
   YamlMap target = root.OptionalMap("target");
-  if (root.Has("target")) {
-    const std::string motion = target.String("motion", "stationary", {"stationary", "line", "sine"});
-    s.target.motion = motion == "stationary" ? TargetConfig::Motion::kStationary
-                      : motion == "line"     ? TargetConfig::Motion::kLine
-                                             : TargetConfig::Motion::kSine;
-    s.target.position_m = target.Vec3("position_m", Eigen::Vector3d::Zero());
-    s.target.velocity_mps = target.Vec3("velocity_mps", Eigen::Vector3d::Zero(), Range::Closed(-50, 50));
-    s.target.amplitude_m = target.Number("amplitude_m", 0.0, Range::NonNegative());
-    s.target.frequency_hz = target.Number("frequency_hz", 0.0, Range::NonNegative());
-    s.target.start_s = target.Number("start_s", 0.0, Range::NonNegative());
-    if (s.target.motion == TargetConfig::Motion::kSine && s.target.frequency_hz <= 0.0) {
-      target.Fail("frequency_hz", "a sine target needs frequency_hz > 0");
-    }
-  }
-  target.Finish();
-
+  if (root.Has("target")) s.target = ReadTargetConfig(target);
   YamlMap sensing = root.OptionalMap("sensing");
   s.sensing_radius_m = sensing.Number("radius_m", s.sensing_radius_m, Range::Positive());
   sensing.Finish();
   YamlMap comms = root.OptionalMap("comms");
   ReadCommsConfig(comms, &s.comms);
   YamlMap crash = root.OptionalMap("crash");
-  s.crash_tilt_rad = crash.Number("tilt_rad", s.crash_tilt_rad, Range::Closed(0.1, 3.2));
-  s.min_airborne_z_m = crash.Number("min_airborne_z_m", s.min_airborne_z_m, Range::Positive());
-  crash.Finish();
-
+  ReadCrash(crash, &s);
   YamlMap safety = root.OptionalMap("safety");
   ReadSafetyConfig(safety, &s.safety);
-
-  if (root.Has("aero")) {
-    YamlMap aero = root.Map("aero");
-    s.aero = aero::ReadAeroConfig(aero);
-  } else {
-    root.Skip("aero");
-  }
-  if (root.Has("video")) {
-    YamlMap video = root.Map("video");
-    s.video = ReadVideoConfig(video);
-  } else {
-    root.Skip("video");
-  }
+  s.aero = ReadOptionalSection<aero::AeroConfig>(root, "aero", aero::ReadAeroConfig);
+  s.video = ReadOptionalSection<VideoConfig>(root, "video", ReadVideoConfig);
 
   // Defaults shared by every vehicle, then the vehicles.
   VehicleConfig defaults;
@@ -267,54 +267,14 @@ Scenario ParseScenario(YAML::Node node, const std::string& file) {
   ReadVehicleCommon(vd, file, &defaults);
   ReadVehicleSafety(vd, &defaults.safety_enabled);
   vd.Finish();
-
   std::set<std::string> names;
   auto list = root.MapList("vehicles");
   if (list.empty()) root.Fail("vehicles", "at least one vehicle is needed");
   for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap& m = list[i];
-    VehicleConfig v = defaults;
-    v.params_where = file;
-    v.name = m.String("name", "uav" + std::to_string(i + 1));
-    if (v.name.empty() || v.name.find_first_of(" ./,\"'") != std::string::npos) {
-      m.Fail("name", "vehicle names must be non-empty without spaces, dots, slashes, commas or quotes");
-    }
-    if (!names.insert(v.name).second) m.Fail("name", "duplicate vehicle name '" + v.name + "'");
-    v.position_m = m.Vec3("position_m", std::nullopt);
-    if (v.position_m.z() < 0.0) m.Fail("position_m", "z must be >= 0 (height above the floor)");
-    v.yaw_rad = m.Number("yaw_rad", 0.0, Range::Closed(-2 * std::numbers::pi, 2 * std::numbers::pi));
-    ReadVehicleCommon(m, file, &v);
-    ReadVehicleSafety(m, &v.safety_enabled);
-    for (auto& fm : m.MapList("faults", true)) {
-      FaultConfig f;
-      f.time_s = fm.Number("time_s", std::nullopt, Range::NonNegative());
-      const std::string type = fm.String("type", std::nullopt, {"motor_off", "all_motors_off", "remove"});
-      f.type = type == "motor_off" ? FaultType::kMotorOff
-               : type == "remove"  ? FaultType::kRemove
-                                   : FaultType::kAllMotorsOff;
-      f.motor = fm.Integer("motor", -1, Range::Closed(-1, 3));
-      if (f.type == FaultType::kMotorOff && f.motor < 0) fm.Fail("motor", "motor_off needs motor: 0..3");
-      fm.Finish();
-      v.faults.push_back(f);
-    }
-    if (v.tactic.empty()) m.Fail("tactic", "no tactic: give vehicles[i].tactic.type or vehicle_defaults.tactic.type");
-    m.Finish();
-    // Frames are captured at the first physics step at or after each frame instant, so any rate up
-    // to the physics rate works (a 240 Hz system on the 1 kHz clock jitters by under 1 ms).
-    if (v.mocap.rate_hz < 1.0 || v.mocap.rate_hz > s.rates.physics_hz) {
-      m.Fail("mocap", "mocap.rate_hz must be within [1, physics_hz " +
-                          std::to_string(static_cast<int>(s.rates.physics_hz)) + "] (got " +
-                          std::to_string(v.mocap.rate_hz) + ")");
-    }
-    s.vehicles.push_back(std::move(v));
+    s.vehicles.push_back(ReadVehicle(list[i], i, defaults, file, s.rates, &names));
   }
   root.Finish();
-  std::map<std::string, PlantModel> plants;  // each file read once
-  for (VehicleConfig& v : s.vehicles) {
-    auto it = plants.find(v.plant_model_path);
-    if (it == plants.end()) it = plants.emplace(v.plant_model_path, LoadPlantModel(v.plant_model_path)).first;
-    v.plant_model = it->second;
-  }
+  LoadPlantModels(&s.vehicles);
   return s;
 }
 

@@ -22,9 +22,11 @@
 #include "src/common/error.h"
 #include "src/io/video_config.h"
 #include "src/safety/safety_config.h"
+#include "src/sensing/target.h"
 #include "src/sensing/comms.h"
 #include "src/estimation/mocap_imu_ekf.h"
 #include "src/sensing/mocap.h"
+#include "src/vehicle/fault.h"
 #include "src/vehicle/plant_model.h"
 #include "src/vehicle/qball_controller.h"
 
@@ -38,34 +40,6 @@ struct Rates {
   // MuJoCo 2.2.2's integrator (mjINT_EULER semi-implicit Euler, mjINT_RK4, mjINT_IMPLICIT
   // implicit in velocity), as its MJCF <option integrator> spells it: "Euler", "RK4", "implicit".
   std::string integrator = "Euler";
-};
-
-struct TargetConfig {
-  enum class Motion { kNone, kStationary, kLine, kSine };
-  Motion motion = Motion::kNone;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();      // at t = 0 [m]
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();    // line/sine drift [m/s]
-  double amplitude_m = 0.0;    // sine: lateral amplitude [m]
-  double frequency_hz = 0.0;   // sine: frequency [Hz]
-  double start_s = 0.0;        // motion starts at this time [s] (stationary before)
-  // Position, velocity at time t (the sine oscillates perpendicular to the drift, in the xy plane).
-  Eigen::Vector3d PositionAt(double t_s) const;
-  Eigen::Vector3d VelocityAt(double t_s) const;  // d PositionAt / dt (0 before start_s)
-};
-
-enum class FaultType {
-  kMotorOff,       // "motor_off": one motor stops
-  kAllMotorsOff,   // "all_motors_off": the vehicle falls and lies on the floor
-  kRemove,         // "remove": all motors off and out of the arena (no contacts, falls through
-                   // the floor, parked 2 m under it)
-};
-// The scenario's name of a fault type ("motor_off", ...).
-const char* FaultTypeName(FaultType type);
-
-struct FaultConfig {
-  double time_s = 0.0;         // when it happens [s]
-  FaultType type = FaultType::kMotorOff;
-  int motor = -1;              // motor index for motor_off
 };
 
 struct VehicleConfig {
