@@ -11,7 +11,7 @@
 #include "src/common/paths.h"
 #include "src/common/error.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "src/render/run_series.h"
 
 namespace tacsim::render {

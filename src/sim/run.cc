@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 
 namespace tacsim {
 namespace fs = std::filesystem;

@@ -31,7 +31,7 @@ struct RunResult {
 // Builds the simulation (throws InputError on bad input before touching the output folder),
 // checks that the output folder can be written (InputError before flying: --out names a file, a
 // read-only or full file system, ...), runs it and writes the outputs. A SIGINT/SIGTERM
-// (src/sim/interrupt.h) stops the run at the next physics step: the outputs up to that time are
+// (src/common/interrupt.h) stops the run at the next physics step: the outputs up to that time are
 // written as usual, metrics.json says "interrupted": true, events.csv ends with an "interrupted"
 // row, and interrupted_by names the signal. Throws std::runtime_error if the outputs cannot be
 // written (e.g. the disk fills): then none of this run's files is left, complete or temporary.

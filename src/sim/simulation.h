@@ -121,7 +121,7 @@ class Simulation {
   // Progress callback, called about once per simulated second.
   void SetProgress(std::function<void(double t_s, double duration_s)> p) { progress_ = std::move(p); }
 
-  // Run() stops at the next physics step once *flag is non-zero (src/sim/interrupt.h), after a
+  // Run() stops at the next physics step once *flag is non-zero (src/common/interrupt.h), after a
   // final log row at that time; stopped_early() then says so.
   void SetStopFlag(const std::atomic<int>* flag) { stop_flag_ = flag; }
   bool stopped_early() const { return stopped_early_; }

@@ -18,7 +18,7 @@
 #include "src/io/scenario.h"
 #include "src/common/paths.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 
 namespace tacsim {
 namespace fs = std::filesystem;

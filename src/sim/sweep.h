@@ -63,7 +63,7 @@ std::string ParallelCommand(const std::string& job_list, int jobs, const std::ve
                             const std::string& joblog, bool resume = false);
 
 // Runs `command` with /bin/sh and waits for it, passing a SIGINT/SIGTERM that this process
-// receives (src/sim/interrupt.h) on to it. Returns its exit status (128 + signal if killed).
+// receives (src/common/interrupt.h) on to it. Returns its exit status (128 + signal if killed).
 int RunForwardingSignals(const std::string& command);
 
 // How many jobs of `joblog` (GNU parallel --joblog) finished with exit 0.

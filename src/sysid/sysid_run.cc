@@ -8,7 +8,7 @@
 
 #include "src/common/paths.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 
 namespace tacsim::sysid {
 namespace {

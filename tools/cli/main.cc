@@ -5,7 +5,7 @@
 
 #include "src/common/error.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "tools/cli/commands.h"
 
 int main(int argc, char** argv) {

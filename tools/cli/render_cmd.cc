@@ -5,7 +5,7 @@
 
 #include "src/io/run_info.h"
 #include "src/render/log_render.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "tools/cli/commands.h"
 
 namespace tacsim::cli {

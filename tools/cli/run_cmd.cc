@@ -9,7 +9,7 @@
 #include "src/render/report.h"
 #include "src/render/run_video.h"
 #include "src/sim/compose.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "src/sim/run.h"
 #include "tools/cli/commands.h"
 

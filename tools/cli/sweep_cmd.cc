@@ -15,7 +15,7 @@
 #include "controllers/registry.h"
 #include "src/common/paths.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "src/sim/compose.h"
 #include "src/sim/sweep.h"
 #include "tools/cli/commands.h"

@@ -10,7 +10,7 @@
 #include "controllers/registry.h"
 #include "src/sysid/sysid_run.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "tools/cli/commands.h"
 
 namespace tacsim::cli {

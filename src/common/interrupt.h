@@ -2,8 +2,8 @@
 // signal; loops poll InterruptFlag() (Simulation::SetStopFlag) and stop at the next physics step
 // or frame, the command writes its outputs up to that time, marked interrupted, and exits with
 // 128 + the signal (130 for SIGINT, 143 for SIGTERM), the shell's convention.
-#ifndef TACSIM_SRC_SIM_INTERRUPT_H_
-#define TACSIM_SRC_SIM_INTERRUPT_H_
+#ifndef TACSIM_SRC_COMMON_INTERRUPT_H_
+#define TACSIM_SRC_COMMON_INTERRUPT_H_
 
 #include <atomic>
 #include <stdexcept>
@@ -37,4 +37,4 @@ void ThrowIfInterrupted(const std::string& what);
 
 }  // namespace tacsim
 
-#endif  // TACSIM_SRC_SIM_INTERRUPT_H_
+#endif  // TACSIM_SRC_COMMON_INTERRUPT_H_

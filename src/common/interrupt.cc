@@ -1,4 +1,4 @@
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 
 #include <csignal>
 #include <cstring>
