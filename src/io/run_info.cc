@@ -8,10 +8,10 @@ namespace tacsim {
 namespace {
 
 RunInfo FromJson(const JsonValue& root, const std::string& path) {
-  if (!root.IsObject()) throw InputError(path + ": expected a JSON object");
+  if (!root.IsObject()) throw InputError({path}, "expected a JSON object");
   auto need_string = [&](const JsonValue& obj, const std::string& key, const std::string& where) {
     auto v = obj.StringAt(key);
-    if (!v) throw InputError(path + ": key '" + where + key + "': expected a string");
+    if (!v) throw InputError({path, 0, 0, where + key}, "expected a string");
     return *v;
   };
   const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -24,16 +24,16 @@ RunInfo FromJson(const JsonValue& root, const std::string& path) {
   info.sensing_radius_m = root.NumberAt("sensing_radius_m").value_or(kNaN);
   info.comms_radius_m = root.NumberAt("comms_radius_m").value_or(kNaN);
   if (info.has_target && info.target_body.empty()) {
-    throw InputError(path + ": key 'target_body': required when has_target is true");
+    throw InputError({path, 0, 0, "target_body"}, "required when has_target is true");
   }
   const JsonValue* vehicles = root.Find("vehicles");
   if (vehicles == nullptr || !vehicles->IsArray()) {
-    throw InputError(path + ": key 'vehicles': expected an array");
+    throw InputError({path, 0, 0, "vehicles"}, "expected an array");
   }
   for (size_t i = 0; i < vehicles->items().size(); ++i) {
     const JsonValue& v = vehicles->items()[i];
     const std::string where = "vehicles." + std::to_string(i) + ".";
-    if (!v.IsObject()) throw InputError(path + ": key '" + where + "': expected an object");
+    if (!v.IsObject()) throw InputError({path, 0, 0, where}, "expected an object");
     RunVehicleInfo vi;
     vi.name = need_string(v, "name", where);
     vi.body = need_string(v, "body", where);
@@ -41,6 +41,22 @@ RunInfo FromJson(const JsonValue& root, const std::string& path) {
     vi.desired_radius_m = v.NumberAt("desired_radius_m").value_or(kNaN);
     vi.desired_omega_radps = v.NumberAt("desired_omega_radps").value_or(kNaN);
     info.vehicles.push_back(std::move(vi));
+  }
+  if (const JsonValue* v = root.Find("video")) {
+    if (!v->IsObject()) throw InputError({path, 0, 0, "video"}, "expected an object");
+    VideoConfig c;
+    c.width = static_cast<int>(v->NumberAt("width").value_or(c.width));
+    c.height = static_cast<int>(v->NumberAt("height").value_or(c.height));
+    c.fps = v->NumberAt("fps").value_or(c.fps);
+    c.playback_speed = v->NumberAt("playback_speed").value_or(c.playback_speed);
+    c.camera = v->StringAt("camera").value_or(c.camera);
+    c.trails = v->BoolAt("trails").value_or(c.trails);
+    c.radii = v->BoolAt("radii").value_or(c.radii);
+    c.overlay = v->BoolAt("overlay").value_or(c.overlay);
+    c.trail_length_s = v->NumberAt("trail_length_s").value_or(c.trail_length_s);
+    c.preset = v->StringAt("preset").value_or(c.preset);
+    c.crf = static_cast<int>(v->NumberAt("crf").value_or(c.crf));
+    info.video = c;
   }
   return info;
 }

@@ -14,13 +14,20 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "src/aero/aero_config.h"
+#include "src/common/error.h"
+#include "src/io/video_config.h"
 #include "src/safety/safety_config.h"
+#include "src/sensing/target.h"
 #include "src/sensing/comms.h"
 #include "src/estimation/mocap_imu_ekf.h"
 #include "src/sensing/mocap.h"
+#include "src/vehicle/fault.h"
+#include "src/vehicle/plant_model.h"
 #include "src/vehicle/qball_controller.h"
 
 namespace tacsim {
@@ -33,34 +40,6 @@ struct Rates {
   // MuJoCo 2.2.2's integrator (mjINT_EULER semi-implicit Euler, mjINT_RK4, mjINT_IMPLICIT
   // implicit in velocity), as its MJCF <option integrator> spells it: "Euler", "RK4", "implicit".
   std::string integrator = "Euler";
-};
-
-struct TargetConfig {
-  enum class Motion { kNone, kStationary, kLine, kSine };
-  Motion motion = Motion::kNone;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();      // at t = 0 [m]
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();    // line/sine drift [m/s]
-  double amplitude_m = 0.0;    // sine: lateral amplitude [m]
-  double frequency_hz = 0.0;   // sine: frequency [Hz]
-  double start_s = 0.0;        // motion starts at this time [s] (stationary before)
-  // Position, velocity at time t (the sine oscillates perpendicular to the drift, in the xy plane).
-  Eigen::Vector3d PositionAt(double t_s) const;
-  Eigen::Vector3d VelocityAt(double t_s) const;  // d PositionAt / dt (0 before start_s)
-};
-
-enum class FaultType {
-  kMotorOff,       // "motor_off": one motor stops
-  kAllMotorsOff,   // "all_motors_off": the vehicle falls and lies on the floor
-  kRemove,         // "remove": all motors off and out of the arena (no contacts, falls through
-                   // the floor, parked 2 m under it)
-};
-// The scenario's name of a fault type ("motor_off", ...).
-const char* FaultTypeName(FaultType type);
-
-struct FaultConfig {
-  double time_s = 0.0;         // when it happens [s]
-  FaultType type = FaultType::kMotorOff;
-  int motor = -1;              // motor index for motor_off
 };
 
 struct VehicleConfig {
@@ -78,8 +57,9 @@ struct VehicleConfig {
   std::string params_where;               // "file" for messages
   std::string params_path;                // key path of the params map for messages
   std::string plant_model_path;           // model file for the tactic (default models/plant_thesis.yaml)
-  std::string model_where;                // "file:line: key '...model'" for messages about the model
-  std::string tactic_where;               // "file:line: key '...tactic.type'" for an unknown tactic
+  PlantModel plant_model;                 // read from plant_model_path by LoadScenario (once per file)
+  InputLocation model_where;              // the key '...model', for messages about the model file
+  InputLocation tactic_where;             // the key '...tactic.type', for an unknown tactic
   std::vector<FaultConfig> faults;
   bool safety_enabled = true;             // this vehicle's safety layer (vehicles[i].safety.enabled)
 };
@@ -88,7 +68,7 @@ struct Scenario {
   std::string path;                       // the scenario file
   std::string name;
   std::string world_path;                 // MJCF world (floor, lights, walls)
-  std::string world_where;                // "file:line: key 'world'" for messages about the world
+  InputLocation world_where;              // the key 'world', for messages about the world file
   std::vector<std::string> overrides;     // the --set assignments applied (for messages)
   double duration_s = 10.0;
   uint64_t seed = 1;
@@ -104,7 +84,7 @@ struct Scenario {
   // team). ARCHITECTURE.md (Physics worlds) says what differs.
   enum class PhysicsWorlds { kPerVehicle, kShared };
   PhysicsWorlds physics_worlds = PhysicsWorlds::kPerVehicle;
-  std::string physics_worlds_where;       // "file:line: key 'physics_worlds'" for messages
+  InputLocation physics_worlds_where;     // the key 'physics_worlds', for messages
   double cruise_altitude_m = 0.6;         // flight altitude for take-off and tactics [m]
   double takeoff_s = 5.0;                 // take-off and hover phase before tactics start [s]
   double climb_rate_mps = 0.5;            // take-off setpoint ramp [m/s]
@@ -113,12 +93,15 @@ struct Scenario {
   double sensing_radius_m = 1e9;          // target detection radius [m] (inf by default)
   CommsConfig comms;
   SafetyConfig safety;                    // inter-vehicle safety layer (src/safety)
-  YAML::Node aero;                        // read by src/aero (absent: all off)
-  YAML::Node video;                       // read by src/render (video options)
+  // The rotor wake, ground effect, drag and turbulence (src/aero); absent: no aero effects at all.
+  std::optional<aero::AeroConfig> aero;
+  // How `tacsim run --video` and `tacsim render` film the run, unless their flags say otherwise;
+  // absent: the built-in defaults. Kept in run_info.json for `render`.
+  std::optional<VideoConfig> video;
   // Tactic plug-in libraries (`plugins: [path]`, relative to the scenario file), loaded by the
   // CLI before the run (src/tactic/plugin.h); plugins_where names the key in messages.
   std::vector<std::string> plugins;
-  std::string plugins_where;
+  InputLocation plugins_where;
   // Crash detection.
   double crash_tilt_rad = 1.2;            // tilt beyond this is a crash [rad]
   double min_airborne_z_m = 0.2;          // above this once = airborne; back on the floor = crash [m]
@@ -130,10 +113,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 // The same from YAML text (tests); `name` stands for the file in messages.
 Scenario ParseScenario(YAML::Node root, const std::string& name);
 
-// An InputError message about a key that a --set override assigned names the override instead of
-// a (meaningless) line: "file (--set k=v): key 'k': ...". Other messages are returned unchanged.
-std::string AttributeToOverride(const std::string& what, const std::string& file,
-                                const std::vector<std::string>& overrides);
+// An InputError about a key of `file` that a --set override assigned (the key or a key under it)
+// names the override instead of a (meaningless) line: "file (--set k=v): key 'k': ...". Other
+// errors are returned unchanged.
+InputError AttributeToOverride(const InputError& e, const std::string& file,
+                               const std::vector<std::string>& overrides);
 
 // Resolves a path relative to the scenario file, then to the source tree (models/, scenes/).
 std::string ResolveDataPath(const std::string& path, const std::string& relative_to_file);

@@ -11,7 +11,7 @@
 #include "src/common/paths.h"
 #include "src/common/error.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "src/render/run_series.h"
 
 namespace tacsim::render {
@@ -55,7 +55,7 @@ std::array<double, 4> QuatFromRollPitchYaw(double roll, double pitch, double yaw
           cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy};
 }
 
-int64_t RenderRunDirectory(const std::string& dir, const VideoOptions& options,
+int64_t RenderRunDirectory(const std::string& dir, const VideoConfig& options,
                            const std::string& out_path) {
   namespace fs = std::filesystem;
   const fs::path root(dir);

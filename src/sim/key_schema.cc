@@ -19,6 +19,7 @@ std::string SchemaScenarioYaml(const std::string& tactic, const std::string& par
          "comms: {}\n"
          "crash: {}\n"
          "aero: {}\n"
+         "video: {}\n"
          "vehicle_defaults:\n"
          "  model: models/qball_x4.xml\n"
          "  plant_model: models/plant_thesis.yaml\n"
@@ -46,7 +47,7 @@ Scenario ScenarioFromText(const std::string& yaml, const std::string& name,
     return s;
   } catch (const InputError& e) {
     if (overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), name, overrides));
+    throw AttributeToOverride(e, name, overrides);
   }
 }
 
@@ -59,7 +60,7 @@ std::vector<KeyRecord> RecordScenarioKeys(const std::string& scenario_yaml,
     Simulation sim(sc, make_tactic);
   } catch (const InputError& e) {
     if (overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), "SCENARIO.yaml", overrides));
+    throw AttributeToOverride(e, "SCENARIO.yaml", overrides);
   }
   // One record per path, the last read wins, in first-read order.
   std::vector<KeyRecord> out;

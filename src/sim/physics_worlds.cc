@@ -114,7 +114,7 @@ void PhysicsWorlds::BuildVehicleWorlds(const std::vector<VehicleBinding>& scene_
       // vehicle's world.
       for (int dof = 0; dof < t.model->nv; ++dof) {
         if (t.model->body_rootid[t.model->dof_bodyid[dof]] != t.ids.body_id) {
-          throw InputError(scenario_.physics_worlds_where + ": per_vehicle needs a world whose bodies do not move, and " +
+          throw InputError(scenario_.physics_worlds_where, "per_vehicle needs a world whose bodies do not move, and " +
                            scenario_.world_path + " has degrees of freedom of its own; use physics_worlds: shared");
         }
       }

@@ -32,7 +32,7 @@ struct RunResult {
 // Builds the simulation (throws InputError on bad input before touching the output folder),
 // checks that the output folder can be written (InputError before flying: --out names a file, a
 // read-only or full file system, ...), runs it and writes the outputs. A SIGINT/SIGTERM
-// (src/sim/interrupt.h) stops the run at the next physics step: the outputs up to that time are
+// (src/common/interrupt.h) stops the run at the next physics step: the outputs up to that time are
 // written as usual, metrics.json says "interrupted": true, events.csv ends with an "interrupted"
 // row, and interrupted_by names the signal. A tactic that fails (src/sim/tactic_call.h: it threw,
 // or returned diagnostics of another length) stops the run the same way: every output up to then

@@ -48,19 +48,18 @@ Simulation::Simulation(const Scenario& scenario, const TacticMaker& make_tactic)
     Build(make_tactic);
   } catch (const InputError& e) {
     if (scenario_.overrides.empty()) throw;
-    throw InputError(AttributeToOverride(e.what(), scenario_.path, scenario_.overrides));
+    throw AttributeToOverride(e, scenario_.path, scenario_.overrides);
   }
 }
 
 void Simulation::Build(const TacticMaker& make_tactic) {
   std::map<std::string, bool> validated;
   // Errors about files referenced by the scenario name the scenario key that referenced them.
-  auto in_context = [](const std::string& where, const auto& f) {
+  auto in_context = [](const InputLocation& where, const auto& f) {
     try {
       f();
     } catch (const InputError& e) {
-      if (where.empty()) throw;
-      throw InputError(where + ": " + e.what());
+      throw e.Within(where);
     }
   };
   for (const auto& v : scenario_.vehicles) {
@@ -81,9 +80,8 @@ void Simulation::Build(const TacticMaker& make_tactic) {
   steps_per_log_ = scenario_.rates.physics_hz / scenario_.rates.log_hz;
 
   const int n = static_cast<int>(scenario_.vehicles.size());
-  std::map<std::string, PlantModel> plants;
-  std::vector<VehicleBinding> scene_ids(n);
   vehicles_.resize(n);
+  std::vector<VehicleBinding> scene_ids(n);
   for (int i = 0; i < n; ++i) {
     const VehicleConfig& cfg = scenario_.vehicles[i];
     VehicleRuntime& v = vehicles_[i];
@@ -107,8 +105,6 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     std::sort(v.faults.begin(), v.faults.end(),
               [](const FaultConfig& a, const FaultConfig& b) { return a.time_s < b.time_s; });
 
-    auto it = plants.find(cfg.plant_model_path);
-    if (it == plants.end()) it = plants.emplace(cfg.plant_model_path, LoadPlantModel(cfg.plant_model_path)).first;
     TacticContext ctx;
     ctx.self_index = i;
     ctx.team_size = n;
@@ -117,17 +113,16 @@ void Simulation::Build(const TacticMaker& make_tactic) {
     ctx.period_s = scenario_.rates.tactic_period_s;
     ctx.inner_period_s = 1.0 / scenario_.rates.low_level_hz;
     ctx.cruise_altitude_m = scenario_.cruise_altitude_m;
-    ctx.plant = it->second;
+    ctx.plant = cfg.plant_model;
     YamlMap params = cfg.tactic_params.IsDefined() && !cfg.tactic_params.IsNull()
                          ? YamlMap(cfg.tactic_params, cfg.params_where, cfg.params_path)
                          : YamlMap::Empty(cfg.params_where, "vehicles." + std::to_string(i) + ".tactic.params");
     try {
       v.tactic = make_tactic(cfg.tactic, ctx, params);
     } catch (const InputError& e) {
-      // Parameter errors already name file and key; an unknown tactic name does not.
-      const std::string what = e.what();
-      if (cfg.tactic_where.empty() || what.rfind(cfg.params_where, 0) == 0) throw;
-      throw InputError(cfg.tactic_where + ": " + what);
+      // Parameter errors already name the scenario file and key; an unknown tactic name does not.
+      if (e.file() == cfg.params_where) throw;
+      throw e.Within(cfg.tactic_where);
     }
     params.Finish();
     v.diag_names = v.tactic->DiagnosticNames();

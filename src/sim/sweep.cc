@@ -18,7 +18,7 @@
 #include "src/io/scenario.h"
 #include "src/common/paths.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 
 namespace tacsim {
 namespace fs = std::filesystem;
@@ -144,10 +144,10 @@ void ValidateSweep(const SweepSpec& spec, const std::vector<SweepJob>& jobs, con
       try {
         Simulation sim(sc, make_tactic);
       } catch (const InputError& e) {
-        throw InputError(AttributeToOverride(e.what(), spec.scenario_path, j.overrides));
+        throw AttributeToOverride(e, spec.scenario_path, j.overrides);
       }
     } catch (const InputError& e) {
-      throw InputError(spec.path + ": run " + std::to_string(j.index) + ": " + e.what());
+      throw InputError({spec.path}, "run " + std::to_string(j.index) + ": " + e.what());
     }
   }
 }

@@ -45,7 +45,8 @@
 // src/vehicle/state.h, plant_model.h) that changes what a plug-in compiled against them expects;
 // tests/plugin/abi_test.cc fails when one changes without a new version.
 // 2: Tactic::PredictedPath (a new virtual). 3: layout fingerprints in PluginInfo;
-// Observation::safety_override and flown_setpoint.
+// Observation::safety_override and flown_setpoint; InputError holds its location (a plug-in
+// throws it).
 #define TACSIM_PLUGIN_ABI_VERSION 3
 
 namespace tacsim {

@@ -5,7 +5,7 @@
 
 #include "src/common/error.h"
 #include "src/yaml/yaml_reader.h"
-#include "src/sim/interrupt.h"
+#include "src/common/interrupt.h"
 #include "src/sim/tactic_call.h"
 #include "tools/cli/commands.h"
 
