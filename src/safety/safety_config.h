@@ -30,6 +30,14 @@ struct SafetyConfig {
   // Cage centre to wall face (cage radius 0.35 m + 0.1 m) [m].
   double wall_clearance_m = 0.45;
   double min_altitude_m = 0.25;     // lowest altitude setpoint in the tactic phase (the floor) [m]
+  // Dead band of the runner (src/sim/simulation_safety.cc): a vehicle not intervening starts only
+  // when its nominal prediction comes more than act_margin_m inside the bound and the filter moves
+  // its setpoint by at least min_deflection_m; once intervening it follows the filter until the
+  // nominal has violated nothing for a second [m].
+  double act_margin_m = 0.05;
+  double min_deflection_m = 0.05;
+  // Formation slots or ring spacings closer than radius_m: an input error instead of a warning.
+  bool strict = false;
 
   int Steps() const;                // samples after sample 0 over the horizon
 };

@@ -23,6 +23,9 @@ void ReadSafetyConfig(YamlMap& m, SafetyConfig* c) {
   c->max_deflection_m = m.Number("max_deflection_m", c->max_deflection_m, Range::Closed(0.01, 50.0));
   c->wall_clearance_m = m.Number("wall_clearance_m", c->wall_clearance_m, Range::Closed(0.0, 10.0));
   c->min_altitude_m = m.Number("min_altitude_m", c->min_altitude_m, Range::Closed(0.0, 100.0));
+  c->act_margin_m = m.Number("act_margin_m", c->act_margin_m, Range::Closed(0.0, 1.0));
+  c->min_deflection_m = m.Number("min_deflection_m", c->min_deflection_m, Range::Closed(0.0, 1.0));
+  c->strict = m.Bool("strict", c->strict);
   m.Finish();
 }
 

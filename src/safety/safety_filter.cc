@@ -16,6 +16,15 @@ constexpr double kSlackLinear = 1e4;
 constexpr int kPasses = 2;
 // Margin of the shortcut tests (SurelyLeftOut, SurelyClear) over the rounding of the exact ones [m].
 constexpr double kSureMarginM = 1e-6;
+// A vehicle or fallen vehicle already closer than its radius is asked to open the gap at this
+// rate, from the separation now, until the radius is reached (RadiusAt) [m/s].
+constexpr double kRecoveryMps = 0.2;
+
+// The separation kept at sample k (time k h ahead) from an obstacle d_now away now: the radius r,
+// or, from inside it, d_now growing at kRecoveryMps. No position setpoint can move the vehicle
+// within the first samples (the step response G_k starts at 0): a separation that is short now
+// cannot be made good at once, and asking for it would only drive the deflection to its bound.
+double RadiusAt(double r, double d_now, int k, double h) { return std::min(r, d_now + kRecoveryMps * k * h); }
 
 Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double a) {
   return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
@@ -69,6 +78,15 @@ PredictedTrajectory SafetyFilter::Predict(double t_s, const Eigen::Vector3d& pos
   // Altitude: the height loop is not part of the identified model; the altitude is taken as held.
   for (const auto& q : xy) p.position_m.emplace_back(q.x(), q.y(), position_m.z());
   return p;
+}
+
+void SafetyFilter::PlanNominal(double t_s, const Eigen::Vector2d& p0, const PredictedTrajectory& plan,
+                               std::vector<Eigen::Vector2d>* out) const {
+  const int steps = predictor_.steps();
+  const double h = predictor_.step_s();
+  out->resize(steps + 1);
+  const Eigen::Vector2d shift = p0 - plan.At(t_s).head<2>();
+  for (int k = 0; k <= steps; ++k) (*out)[k] = plan.At(t_s + k * h).head<2>() + shift;
 }
 
 Eigen::Vector2d SafetyFilter::SeparatingNormal(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
@@ -179,13 +197,16 @@ bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     const Eigen::Vector2d now = p->At(t_s).head<2>();
     const Eigen::Vector2d d0 = Direction(self_xy, now, self_ > j);
     if (SurelyClear(t_s, self_xy, *p, neighbours.Drift(j), d0, r, scan)) continue;
+    // Both shortcut tests hold for the radius r, and so for any smaller one (RadiusAt).
+    const double d_now = (self_xy - now).norm();
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector2d q = p->At(t_s + k * h_s).head<2>();
       if (SurelyLeftOut(k, q, d0, r, scan)) continue;
       const Eigen::Vector2d n = SeparatingNormal(lin_[k], q, d0, self_ > j);
+      const double rk = RadiusAt(r, d_now, k, h_s);
       if (!scan) {
-        AddHalfPlane(k, n, q, r);
-      } else if (violates(k, n, q, r)) {
+        AddHalfPlane(k, n, q, rk);
+      } else if (violates(k, n, q, rk)) {
         return true;
       }
     }
@@ -195,11 +216,13 @@ bool SafetyFilter::BuildRows(double t_s, const Eigen::Vector2d& self_xy, const N
     if ((q - self_xy).norm() > reach + config_.radius_m) continue;
     const size_t first = rows_.size();
     const Eigen::Vector2d d0 = Direction(self_xy, q, false);
+    const double d_now = (self_xy - q).norm();
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector2d n = SeparatingNormal(lin_[k], q, d0, false);
+      const double rk = RadiusAt(config_.radius_m, d_now, k, h_s);
       if (!scan) {
-        AddHalfPlane(k, n, q, config_.radius_m);
-      } else if (violates(k, n, q, config_.radius_m)) {
+        AddHalfPlane(k, n, q, rk);
+      } else if (violates(k, n, q, rk)) {
         return true;
       }
     }
@@ -253,16 +276,34 @@ Eigen::Vector2d SafetyFilter::SolveQp() {
 SafetyResult SafetyFilter::Filter(double t_s, const Eigen::Vector3d& position_m,
                                   const Eigen::Vector3d& velocity_mps, const PositionSetpoint& nominal,
                                   const NeighbourTable& neighbours, const StaticObstacles& obstacles,
-                                  const std::vector<std::string>& names) {
+                                  const std::vector<std::string>& names, const PredictedTrajectory* plan) {
   SafetyResult res;
   res.setpoint = nominal;
   const Eigen::Vector2d self_xy = position_m.head<2>();
-  predictor_.Predict(self_xy, velocity_mps.head<2>(), nominal.position_m.head<2>(), &nominal_);
-  lin_ = nominal_;
-  // Most ticks nothing conflicts: a scan that stops at the first violation decides it without
-  // building the rows (they would all be dropped; res.rows stays 0, as without a QP).
-  const bool violated = BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/true);
-  if (violated) BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/false);
+  bool violated = true;
+  if (plan != nullptr && !plan->empty()) {
+    // Whether there is a conflict, and how deep: the plan against the neighbours' predictions.
+    PlanNominal(t_s, self_xy, *plan, &nominal_);
+    lin_ = nominal_;
+    violated = BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/true);
+    if (violated) BuildRows(t_s, self_xy, neighbours, obstacles, names, &res, /*scan=*/false);
+  }
+  // The deflection: the closed loop under the held setpoint, the model the QP is exact for.
+  SafetyResult closed = res;
+  if (violated) {
+    predictor_.Predict(self_xy, velocity_mps.head<2>(), nominal.position_m.head<2>(), &nominal_);
+    lin_ = nominal_;
+    // Most ticks nothing conflicts: a scan that stops at the first violation decides it without
+    // building the rows (they would all be dropped; res.rows stays 0, as without a QP).
+    violated = BuildRows(t_s, self_xy, neighbours, obstacles, names, &closed, /*scan=*/true);
+    if (violated) BuildRows(t_s, self_xy, neighbours, obstacles, names, &closed, /*scan=*/false);
+  }
+  // With a plan, the cause and its depth are the plan's (the conflict); without, the closed loop's.
+  if (plan == nullptr || plan->empty()) {
+    res = closed;
+  } else {
+    res.rows = closed.rows;
+  }
 
   // The floor: a bound on the altitude setpoint alone.
   if (nominal.position_m.z() < config_.min_altitude_m) {

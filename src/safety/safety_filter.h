@@ -68,12 +68,23 @@ class SafetyFilter {
   // Whether `other`'s prediction has the right of way over this vehicle.
   bool RightOfWay(int other, const PredictedTrajectory& p) const;
   // Filters the tactic's setpoint at time t_s given the own estimate. `names` label causes.
+  // `plan`: the tactic's own prediction of its flight (Tactic::PredictedPath, as this vehicle
+  // broadcasts it), if it has one. Then whether there is a conflict (and its cause and depth) is
+  // decided by that plan, moved to start at the current position (PlanNominal), against the
+  // neighbours' predictions, and not by the closed-loop response to the held setpoint: an inner
+  // loop's setpoint (feedback linearization) is recomputed every tick and is no point the vehicle
+  // would fly to and stay at. Only for a conflict the plan has, the deflection is then chosen as
+  // without a plan, on the closed loop (the model the QP is exact for).
   SafetyResult Filter(double t_s, const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_mps,
                       const PositionSetpoint& nominal, const NeighbourTable& neighbours,
-                      const StaticObstacles& obstacles, const std::vector<std::string>& names);
+                      const StaticObstacles& obstacles, const std::vector<std::string>& names,
+                      const PredictedTrajectory* plan = nullptr);
   // The prediction this vehicle broadcasts: positions over the horizon with `setpoint` held.
   PredictedTrajectory Predict(double t_s, const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_mps,
                               const PositionSetpoint& setpoint) const;
+  // The nominal from a plan: plan(t_s + k step) + (p0 - plan(t_s)), samples 0..K, horizontal.
+  void PlanNominal(double t_s, const Eigen::Vector2d& p0, const PredictedTrajectory& plan,
+                   std::vector<Eigen::Vector2d>* out) const;
   const ClosedLoopPredictor& predictor() const { return predictor_; }
   const SafetyConfig& config() const { return config_; }
 

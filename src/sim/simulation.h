@@ -13,6 +13,7 @@
 #define TACSIM_SRC_SIM_SIMULATION_H_
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -70,6 +71,9 @@ struct VehicleRuntime {
   std::unique_ptr<SafetyFilter> safety;
   std::unique_ptr<NeighbourTable> known;  // newest predictions received from the others
   PositionSetpoint flown_setpoint;        // = setpoint unless the layer deflected it
+  // The tactic's own predictions broadcast, oldest first, from the one the neighbours hold now
+  // (sent comms.latency_s ago or earlier) on: the filter's own nominal (empty: the closed loop).
+  std::deque<PredictedTrajectory> own_sent;
   bool deflected = false;                 // the layer changed the setpoint at the last tick
   double last_deflected_s = -1e9;         // when it last did [s]
   bool in_intervention = false;           // an intervention episode is open
@@ -207,10 +211,14 @@ class Simulation {
   void FlushEvents();
   // Safety layer (src/sim/simulation_safety.cc).
   void SafetyBuild();
+  void SafetyCheckRings();  // infeasible rings: warnings (or an InputError with safety.strict)
   const PositionSetpoint& SafeSetpoint(int i, bool tactic_phase);
   void SafetyTick();
   // What vehicle i broadcasts at t while its motors run (src/safety/README.md, Radio).
-  PredictedTrajectory OwnPrediction(int i, double t) const;
+  // Keeps a tactic's plan in own_sent (called for vehicle i alone, on the pool).
+  PredictedTrajectory OwnPrediction(int i, double t);
+  // The tactic's own prediction at t (Tactic::PredictedPath) as broadcast; empty if none.
+  PredictedTrajectory TacticPlan(int i, double t) const;
 
   Scenario scenario_;
   std::string scene_xml_;
@@ -238,6 +246,7 @@ class Simulation {
   long safety_interventions_ = 0;
   std::vector<std::string> safety_names_;
   std::vector<char> safety_gone_;  // crashed or removed: forgotten by every table
+  std::vector<std::pair<std::string, std::string>> safety_warnings_;  // SafetyBuild's (vehicle, detail), sent at t = 0
   std::vector<World> worlds_;      // one (shared) or one per vehicle
   // Per-vehicle worlds: the composed scene's data is made on first use and brought up to date
   // when it is asked for after a step (SyncView); index maps from each vehicle's world into it.

@@ -126,12 +126,14 @@ TEST(SafetyFilter, ActsExactlyWhenTheNominalViolatesABoundByBruteForce) {
       const Eigen::Vector2d now = t.At(0.0).head<2>();
       const Eigen::Vector2d d0 = (p0 - now).normalized();
       const double c = std::cos(sc.config.tie_break_rad), sn = std::sin(sc.config.tie_break_rad);
+      // From inside the radius, the separation now growing at 0.2 m/s (the recovery ramp).
+      const double d_now = (p0 - now).norm();
       for (int k = 1; k <= pred.steps(); ++k) {
         const Eigen::Vector2d q = t.At(k * pred.step_s()).head<2>();
         Eigen::Vector2d n = (own[k] - q).normalized();
         if (n.dot(d0) < 0.0) n = Eigen::Vector2d(-d0.y(), d0.x());
         n = Eigen::Vector2d(c * n.x() - sn * n.y(), sn * n.x() + c * n.y());
-        worst = std::max(worst, r + n.dot(q - own[k]));
+        worst = std::max(worst, std::min(r, d_now + 0.2 * k * pred.step_s()) + n.dot(q - own[k]));
       }
     }
     if (std::abs(worst) < 1e-9) {

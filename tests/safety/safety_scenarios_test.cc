@@ -3,6 +3,7 @@
 // bit-identical to a run without it. Durations are shortened where the conflict is early.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -27,13 +28,17 @@ struct Flown {
   double min_pair_m = 1e9;  // over vehicles not crashed, every low-level tick (the metric)
   long interventions = 0;
   long events = 0;
+  double least_move_cm = 1e9;  // the smallest "setpoint moved" of an intervention's start
 };
 
 Flown Fly(const std::string& scene, std::vector<std::string> overrides) {
   Simulation sim(LoadScenario(Scene(scene), overrides), MakeTactic);
   Flown f;
   sim.SetEventSink([&](const EventRecord& e) {
-    if (e.event == "safety") ++f.events;
+    if (e.event != "safety") return;
+    ++f.events;
+    const auto at = e.detail.find("setpoint moved ");
+    if (at != std::string::npos) f.least_move_cm = std::min(f.least_move_cm, std::stod(e.detail.substr(at + 15)));
   });
   sim.Run();
   for (const auto& v : sim.vehicles()) {
@@ -64,6 +69,8 @@ TEST_P(SafetyScenarios, CollideWithoutTheLayerAndKeepApartWithIt) {
   EXPECT_GT(with.min_pair_m, kClearM) << c.scene;
   EXPECT_GT(with.interventions, 0);
   EXPECT_EQ(with.events, with.interventions);  // one event per intervention
+  // No chattering: none starts for less than the stated minimum move (safety.min_deflection_m).
+  EXPECT_GE(with.least_move_cm, 100.0 * SafetyConfig().min_deflection_m) << c.scene;
 }
 
 INSTANTIATE_TEST_SUITE_P(
