@@ -9,6 +9,7 @@
 #define TACSIM_SRC_SIM_SIMULATION_H_
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -131,10 +132,14 @@ class Simulation {
   void ForEachVehicle(const std::function<void(int)>& f, bool parallel = true);
   // Safety layer (src/sim/simulation_safety.cc).
   void SafetyBuild();
+  void SafetyCheckRings();  // infeasible rings: warnings (or an InputError with safety.strict)
   const PositionSetpoint& SafeSetpoint(int i, bool tactic_phase);
   void SafetyTick();
   // What vehicle i broadcasts at t while its motors run (src/safety/README.md, Radio).
-  PredictedTrajectory OwnPrediction(int i, double t) const;
+  // Keeps a tactic's plan in own_sent (called for vehicle i alone, on the pool).
+  PredictedTrajectory OwnPrediction(int i, double t);
+  // The tactic's own prediction at t (Tactic::PredictedPath) as broadcast; empty if none.
+  PredictedTrajectory TacticPlan(int i, double t) const;
 
   Scenario scenario_;
   std::string scene_xml_;
@@ -161,6 +166,7 @@ class Simulation {
   long safety_interventions_ = 0;
   std::vector<std::string> safety_names_;
   std::vector<char> safety_gone_;  // crashed or removed: forgotten by every table
+  std::vector<std::pair<std::string, std::string>> safety_warnings_;  // SafetyBuild's (vehicle, detail), sent at t = 0
   std::unique_ptr<ThreadPool> pool_;
   double cos_crash_tilt_ = -1.0;                  // below it the tilt test is evaluated exactly
   bool parallel_team_ = false;                    // team large enough to share its work on the pool

@@ -6,6 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,9 @@ struct VehicleRuntime {
   std::unique_ptr<SafetyFilter> safety;
   std::unique_ptr<NeighbourTable> known;  // newest predictions received from the others
   PositionSetpoint flown_setpoint;        // = setpoint unless the layer deflected it
+  // The tactic's own predictions broadcast, oldest first, from the one the neighbours hold now
+  // (sent comms.latency_s ago or earlier) on: the filter's own nominal (empty: the closed loop).
+  std::deque<PredictedTrajectory> own_sent;
   bool deflected = false;                 // the layer changed the setpoint at the last tick
   double last_deflected_s = -1e9;         // when it last did [s]
   bool in_intervention = false;           // an intervention episode is open

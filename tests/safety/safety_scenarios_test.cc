@@ -3,6 +3,7 @@
 // bit-identical to a run without it. Durations are shortened where the conflict is early.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -35,13 +36,17 @@ struct Flown {
   long interventions = 0;
   std::set<std::string> with_events;       // vehicles that raised a safety event
   std::set<std::string> deflected_in_log;  // vehicles whose log shows a safety deflection
+  double least_move_cm = 1e9;              // the smallest "setpoint moved" of an intervention's start
 };
 
 Flown Fly(const std::string& scene, std::vector<std::string> overrides) {
   Simulation sim(LoadScenario(Scene(scene), overrides), MakeTactic);
   Flown f;
   sim.SetEventSink([&](const EventRecord& e) {
-    if (e.event == "safety") f.with_events.insert(e.vehicle);
+    if (e.event != "safety") return;
+    f.with_events.insert(e.vehicle);
+    const auto at = e.detail.find("setpoint moved ");
+    if (at != std::string::npos) f.least_move_cm = std::min(f.least_move_cm, std::stod(e.detail.substr(at + 15)));
   });
   MemoryLog log;
   sim.AddLogSink(&log);
@@ -82,6 +87,8 @@ TEST_P(SafetyScenarios, CollideWithoutTheLayerAndKeepApartWithIt) {
   // when an intervention opens, the log's flown - tactic setpoint columns at 20 Hz).
   EXPECT_FALSE(with.with_events.empty());
   EXPECT_EQ(with.with_events, with.deflected_in_log) << c.scene;
+  // No chattering: none starts for less than the stated minimum move (safety.min_deflection_m).
+  EXPECT_GE(with.least_move_cm, 100.0 * SafetyConfig().min_deflection_m) << c.scene;
 }
 
 INSTANTIATE_TEST_SUITE_P(
