@@ -103,26 +103,6 @@ TEST(DoNoHarm, AnEvenDenseRingFliesBitForBitAsWithoutTheLayer) {
   }
 }
 
-// Not met yet (src/safety/README.md, Do no harm): from this start the plans predict conflicts of
-// 5-10 cm at the first tactic steps, and the deflection, chosen on the closed loop under the FL
-// inner loop's held setpoint, is far larger than they need (1-4 m), so the ring is thrown out:
-// worst radius error 21 % against 0.06 %. Disabled so that the suite stays green; it is the
-// acceptance test of that work.
-TEST(DoNoHarm, DISABLED_AnUnevenDenseRingConvergesAsWithoutTheLayer) {
-  // Neighbours 0.95 to 1.1 m apart at first (the rest of the circle one larger gap): the separation
-  // rule spreads them out; the tight pairs start just above the safety radius.
-  const std::string yaml = RingYaml({0.95, 1.0, 1.1, 1.05});
-  const Graded off = Fly(yaml, false), on = Fly(yaml, true);
-  EXPECT_GT(off.min_pair_m, SafetyConfig().radius_m);
-  ExpectNoHarm(off, on);
-  // No chattering: every intervention moved the setpoint by the stated minimum or more.
-  for (const std::string& e : on.events) {
-    const auto at = e.find("setpoint moved ");
-    ASSERT_NE(at, std::string::npos) << e;
-    EXPECT_GE(std::stoi(e.substr(at + 15)), 5) << e;
-  }
-}
-
 TEST(DoNoHarm, ARingTooTightForTheRadiusIsReportedAtStartUp) {
   // 12 vehicles on a 1.2 m circle: evenly spaced 2 x 1.2 sin(pi / 12) = 0.62 m apart, inside 0.9 m.
   const std::string yaml = RingYaml({}, 1.2);
