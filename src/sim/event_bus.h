@@ -26,17 +26,10 @@ class EventBus {
   bool active() const { return static_cast<bool>(sink_); }
   void SetSlots(int slots) { held_.resize(slots); }
 
-  void Emit(double t_s, const std::string& vehicle, const std::string& event, const std::string& detail) {
-    if (!sink_) return;
-    if (holding_) {
-      held_[slot_].push_back(EventRecord{t_s, vehicle, event, detail});
-    } else {
-      sink_(EventRecord{t_s, vehicle, event, detail});
-    }
-  }
+  void Emit(double t_s, const std::string& vehicle, const std::string& event, const std::string& detail);
   // From now on events are held, each in the calling thread's slot, until Flush().
   void Hold() { holding_ = true; }
-  static void SetSlot(int slot) { slot_ = slot; }
+  static void SetSlot(int slot);
   // Every held event in slot order, then events go out as they happen again.
   void Flush();
   // f(i) for i in [0, n) on `pool` (nullptr, or one thread: serially, events as they happen),
@@ -47,7 +40,6 @@ class EventBus {
   std::function<void(const EventRecord&)> sink_;
   bool holding_ = false;
   std::vector<std::vector<EventRecord>> held_;
-  static thread_local int slot_;
 };
 
 }  // namespace tacsim

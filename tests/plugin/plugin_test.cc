@@ -483,6 +483,11 @@ TEST(PluginCli, SweepForwardsPluginsToEveryJob) {
 // pass), and flies it through the installed binary, loaded from the scenario key. The vehicle must fly the commanded circle: after two thirds of a lap its distance to the
 // center stays within 0.1 m of the radius, and it goes round (more than half a turn).
 TEST(PluginInstall, OutOfTreeTacticFliesThroughTheInstalledBinary) {
+#ifdef __SANITIZE_ADDRESS__
+  // The installed static libraries are instrumented and an out-of-tree build is not: it cannot
+  // link them. The main suite runs this test; .ci/run allows this one skip in the ASan suite.
+  GTEST_SKIP() << "an ASan build's libraries do not link into an uninstrumented out-of-tree build";
+#endif
   TempDir dir("tacsim_plugin_install");
   const std::string src = TACSIM_SOURCE_DIR;
   Shell r = Sh("cmake --install " + std::string(TACSIM_BINARY_DIR) + " --prefix " + (dir / "prefix"));
